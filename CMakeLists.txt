@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.22)
+project(panelsim VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+option(PANELSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(PANELSIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+# --- third-party libraries: Debian 12 packages (scripts/setup.sh installs them) ---
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(assimp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+include(cmake/Layers.cmake)
+
+# Each layer is one static library; the dependencies named here are the only ones it may use
+# (../shared/DESIGN.md, "Layers"). tests/layer_rules.cmake checks the #includes agree.
+panelsim_layer(core     LIBS Eigen3::Eigen yaml-cpp)
+panelsim_layer(model    LAYERS core LIBS ${urdfdom_LIBRARIES} assimp::assimp)
+target_include_directories(panelsim_model SYSTEM PUBLIC ${urdfdom_INCLUDE_DIRS})
+panelsim_layer(physics  LAYERS model)
+panelsim_layer(sensing  LAYERS model)
+panelsim_layer(control  LAYERS model)
+panelsim_layer(planning LAYERS model)
+panelsim_layer(sim      LAYERS physics sensing)
+panelsim_layer(mission  LAYERS control planning sim)
+panelsim_layer(study    LAYERS mission)
+
+file(GLOB PANELSIM_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
+add_executable(panelsim ${PANELSIM_CLI_SOURCES})
+target_link_libraries(panelsim PRIVATE panelsim_study nlohmann_json::nlohmann_json CLI11::CLI11)
+panelsim_warnings(panelsim)
+# The binary finds worlds/, meshes/ and planners/ relative to this folder when it is not told.
+target_compile_definitions(panelsim PRIVATE PANELSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+if(PANELSIM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(PANELSIM_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

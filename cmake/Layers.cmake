@@ -1,0 +1,28 @@
+# panelsim_warnings(target): the project's warning set; the build is -Wall -Wextra clean.
+function(panelsim_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+endfunction()
+
+# panelsim_layer(name [LAYERS lower...] [LIBS third-party...])
+# One static library per folder src/<name>/, linking only the lower layers and libraries it is
+# allowed to use. A layer with no sources yet is an INTERFACE library, so its dependants build.
+function(panelsim_layer name)
+  cmake_parse_arguments(L "" "" "LAYERS;LIBS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${name}/*.cpp)
+  set(target panelsim_${name})
+  set(deps)
+  foreach(layer ${L_LAYERS})
+    list(APPEND deps panelsim_${layer})
+  endforeach()
+  list(APPEND deps ${L_LIBS})
+  if(sources)
+    add_library(${target} STATIC ${sources})
+    target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+    target_link_libraries(${target} PUBLIC ${deps})
+    panelsim_warnings(${target})
+  else()
+    add_library(${target} INTERFACE)
+    target_include_directories(${target} INTERFACE ${PROJECT_SOURCE_DIR}/src)
+    target_link_libraries(${target} INTERFACE ${deps})
+  endif()
+endfunction()

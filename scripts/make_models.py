@@ -1,0 +1,277 @@
+#!/usr/bin/env python3
+"""Writes the project's meshes (meshes/*.obj) and the ARM5E URDF (worlds/robots/arm5e.urdf).
+
+The arm's kinematics are the numbers of ../shared/FACTS.md (UWSim's g500ARM5.urdf, built on the
+DH model of the ARM5E); its shapes approximate the real arm with boxes and cylinders at real
+dimensions; link masses are ESTIMATES (the real ones are not published; the whole arm is roughly
+29 kg in air) and inertias follow from the shapes at uniform density.
+
+Run it again after changing a shape: `/usr/bin/python3 scripts/make_models.py` (plain Python).
+The outputs are committed; nothing runs this at build time.
+"""
+import math
+import os
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+PI = math.pi
+
+# ---------------------------------------------------------------- small rigid-transform helpers
+def matmul(a, b):
+    return [[sum(a[i][k] * b[k][j] for k in range(4)) for j in range(4)] for i in range(4)]
+
+def translation(x, y, z):
+    return [[1, 0, 0, x], [0, 1, 0, y], [0, 0, 1, z], [0, 0, 0, 1]]
+
+def rpy(r, p, y):
+    cr, sr, cp, sp, cy, sy = math.cos(r), math.sin(r), math.cos(p), math.sin(p), math.cos(y), math.sin(y)
+    return [[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr, 0],
+            [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr, 0],
+            [-sp, cp * sr, cp * cr, 0], [0, 0, 0, 1]]
+
+def pose(xyz, r=(0, 0, 0)):
+    return matmul(translation(*xyz), rpy(*r))
+
+def apply(m, v):
+    return tuple(m[i][0] * v[0] + m[i][1] * v[1] + m[i][2] * v[2] + m[i][3] for i in range(3))
+
+def frame_along(p0, p1):
+    """A transform whose z axis runs from p0 to p1 (origin at p0), and the length."""
+    d = [p1[i] - p0[i] for i in range(3)]
+    length = math.sqrt(sum(c * c for c in d))
+    z = [c / length for c in d]
+    helper = [1, 0, 0] if abs(z[0]) < 0.9 else [0, 1, 0]
+    x = [helper[1] * z[2] - helper[2] * z[1], helper[2] * z[0] - helper[0] * z[2], helper[0] * z[1] - helper[1] * z[0]]
+    n = math.sqrt(sum(c * c for c in x))
+    x = [c / n for c in x]
+    y = [z[1] * x[2] - z[2] * x[1], z[2] * x[0] - z[0] * x[2], z[0] * x[1] - z[1] * x[0]]
+    return [[x[0], y[0], z[0], p0[0]], [x[1], y[1], z[1], p0[1]], [x[2], y[2], z[2], p0[2]], [0, 0, 0, 1]], length
+
+# ---------------------------------------------------------------- closed, outward-facing solids
+class Mesh:
+    def __init__(self):
+        self.v, self.f = [], []
+
+    def add(self, verts, faces, m):
+        base = len(self.v)
+        self.v += [apply(m, p) for p in verts]
+        self.f += [tuple(base + i for i in face) for face in faces]
+        return self
+
+    def box(self, lo, hi, m=None):
+        m = m or translation(0, 0, 0)
+        (x0, y0, z0), (x1, y1, z1) = lo, hi
+        v = [(x0, y0, z0), (x1, y0, z0), (x1, y1, z0), (x0, y1, z0), (x0, y0, z1), (x1, y0, z1), (x1, y1, z1), (x0, y1, z1)]
+        f = [(0, 2, 1), (0, 3, 2), (4, 5, 6), (4, 6, 7), (0, 1, 5), (0, 5, 4), (1, 2, 6), (1, 6, 5), (2, 3, 7), (2, 7, 6), (3, 0, 4), (3, 4, 7)]
+        return self.add(v, f, m)
+
+    def cylinder(self, radius, z0, z1, m=None, segments=24):
+        """A closed cylinder along z of the frame m, from z0 to z1."""
+        return self.tube(0.0, radius, z0, z1, m, segments)
+
+    def tube(self, r_in, r_out, z0, z1, m=None, segments=24):
+        """An annulus along z (a solid cylinder when r_in is 0)."""
+        m = m or translation(0, 0, 0)
+        v, f = [], []
+        ring = [(math.cos(2 * PI * k / segments), math.sin(2 * PI * k / segments)) for k in range(segments)]
+        for z in (z0, z1):
+            v += [(r_out * c, r_out * s, z) for c, s in ring]
+        if r_in > 0:
+            for z in (z0, z1):
+                v += [(r_in * c, r_in * s, z) for c, s in ring]
+        else:
+            v += [(0, 0, z0), (0, 0, z1)]
+        n = segments
+        for k in range(n):
+            a, b = k, (k + 1) % n
+            f += [(a, b, n + b), (a, n + b, n + a)]  # outer wall
+            if r_in > 0:
+                ia, ib = 2 * n + a, 2 * n + b
+                f += [(ia, 3 * n + b, ib), (ia, 3 * n + a, 3 * n + b)]  # inner wall, facing the axis
+                f += [(a, ia, ib), (a, ib, b)]  # bottom ring
+                f += [(n + a, n + b, 3 * n + b), (n + a, 3 * n + b, 3 * n + a)]  # top ring
+            else:
+                f += [(2 * n, b, a), (2 * n + 1, n + a, n + b)]
+        return self.add(v, f, m)
+
+    def rod(self, p0, p1, radius, segments=20):
+        m, length = frame_along(p0, p1)
+        return self.cylinder(radius, 0.0, length, m, segments)
+
+    def beam(self, p0, p1, half_w, half_h):
+        """A box from p0 to p1 with a half_w × half_h cross-section."""
+        m, length = frame_along(p0, p1)
+        return self.box((-half_w, -half_h, 0.0), (half_w, half_h, length), m)
+
+    def write(self, name, comment):
+        path = os.path.join(ROOT, "meshes", name)
+        with open(path, "w") as out:
+            out.write("# panelsim mesh: %s\n# units: metres; written by scripts/make_models.py\n" % comment)
+            for p in self.v:
+                out.write("v %.6f %.6f %.6f\n" % p)
+            for t in self.f:
+                out.write("f %d %d %d\n" % tuple(i + 1 for i in t))
+
+    # Mass properties of the closed mesh at uniform density (for the URDF's inertials).
+    def mass_properties(self):
+        vol, c, second = 0.0, [0.0] * 3, [[0.0] * 3 for _ in range(3)]
+        for i, j, k in self.f:
+            a, b, d = self.v[i], self.v[j], self.v[k]
+            det = (a[0] * (b[1] * d[2] - b[2] * d[1]) - a[1] * (b[0] * d[2] - b[2] * d[0]) + a[2] * (b[0] * d[1] - b[1] * d[0]))
+            vol += det / 6.0
+            for q in range(3):
+                c[q] += det * (a[q] + b[q] + d[q]) / 24.0
+            for p in range(3):
+                for q in range(3):
+                    second[p][q] += det / 120.0 * (2 * (a[p] * a[q] + b[p] * b[q] + d[p] * d[q]) + a[p] * b[q] + a[q] * b[p]
+                                                    + a[p] * d[q] + a[q] * d[p] + b[p] * d[q] + b[q] * d[p])
+        com = [x / vol for x in c]
+        return vol, com, second
+
+def inertia_about_com(mesh, mass):
+    vol, com, s = mesh.mass_properties()
+    rho = mass / vol
+    cov = [[rho * s[p][q] - mass * com[p] * com[q] for q in range(3)] for p in range(3)]
+    tr = cov[0][0] + cov[1][1] + cov[2][2]
+    inertia = [[(tr if p == q else 0.0) - cov[p][q] for q in range(3)] for p in range(3)]
+    return com, inertia
+
+# ---------------------------------------------------------------- the ARM5E
+# Joint origins of ../shared/FACTS.md (each in its parent link's frame).
+ELBOW = (0.438492379277, 0.0614700067987, 0.0)
+WRIST = (0.349117258152, 0.058023572508, 0.0)
+
+def arm_links():
+    links = {}
+    links["part0"] = Mesh().cylinder(0.07, 0.0, 0.13)                       # mount casing, up into the hull
+    m = Mesh().cylinder(0.065, -0.03, 0.06)                                 # slew housing
+    m.box((0.0, -0.05, -0.045), (0.12, 0.05, 0.045))                        # bracket out to the shoulder
+    links["part1"] = m
+    m = Mesh().cylinder(0.05, -0.05, 0.05)                                  # shoulder hub (about z)
+    m.beam((0.03, 0.004, 0.0), (ELBOW[0] - 0.03, ELBOW[1] - 0.004, 0.0), 0.035, 0.035)  # upper arm and its actuator
+    links["part2"] = m
+    m = Mesh().cylinder(0.045, -0.045, 0.045)                               # elbow hub
+    m.beam((0.03, 0.005, 0.0), (WRIST[0] - 0.02, WRIST[1] - 0.003, 0.0), 0.03, 0.03)  # forearm
+    links["part3"] = m
+    m = Mesh().cylinder(0.045, -0.02, 0.03)                                 # wrist roll housing (about the tool z)
+    m.box((-0.05, -0.035, 0.02), (0.05, 0.035, 0.045))                      # palm carrying the jaw hinges
+    links["part4_base"] = m
+    # Jaws: hinged at x = ∓0.04 on the palm; closed (opening 0) they meet on the centre line.
+    links["part4_jaw1"] = Mesh().box((0.0, -0.03, 0.0), (0.04, 0.03, 0.105))
+    m = Mesh().box((-0.04, -0.03, 0.0), (0.0, 0.03, 0.105))
+    m.box((0.0, -0.035, 0.01), (0.006, 0.035, 0.11))                        # plate for the gripper marker
+    links["part4_jaw2"] = m
+    return links
+
+MASSES = {"part0": 5.0, "part1": 4.0, "part2": 8.0, "part3": 6.0, "part4_base": 3.5, "part4_jaw1": 0.4, "part4_jaw2": 0.45}
+
+def fmt(x):
+    return ("%.12g" % x) if abs(x) > 1e-12 else "0"
+
+def write_urdf(links):
+    def inertial(name):
+        com, I = inertia_about_com(links[name], MASSES[name])
+        return ("    <inertial>\n      <origin xyz=\"%s %s %s\" rpy=\"0 0 0\"/>\n      <mass value=\"%s\"/>\n"
+                "      <inertia ixx=\"%s\" ixy=\"%s\" ixz=\"%s\" iyy=\"%s\" iyz=\"%s\" izz=\"%s\"/>\n    </inertial>\n"
+                % (fmt(com[0]), fmt(com[1]), fmt(com[2]), fmt(MASSES[name]), fmt(I[0][0]), fmt(I[0][1]), fmt(I[0][2]),
+                   fmt(I[1][1]), fmt(I[1][2]), fmt(I[2][2])))
+
+    def link(name):
+        mesh = "../../meshes/arm5e_%s.obj" % name
+        geo = "      <geometry><mesh filename=\"%s\"/></geometry>\n" % mesh
+        return ("  <link name=\"%s\">\n%s    <visual>\n%s    </visual>\n    <collision>\n%s    </collision>\n  </link>\n"
+                % (name, inertial(name), geo, geo))
+
+    def joint(name, kind, parent, child, xyz, r, axis=None, limit=None, mimic=None):
+        s = "  <joint name=\"%s\" type=\"%s\">\n    <parent link=\"%s\"/>\n    <child link=\"%s\"/>\n" % (name, kind, parent, child)
+        s += "    <origin xyz=\"%s\" rpy=\"%s\"/>\n" % (" ".join(fmt(c) for c in xyz), " ".join(fmt(c) for c in r))
+        if axis:
+            s += "    <axis xyz=\"%s\"/>\n" % " ".join(fmt(c) for c in axis)
+        if limit:
+            s += "    <limit lower=\"%s\" upper=\"%s\" effort=\"%s\" velocity=\"%s\"/>\n" % tuple(fmt(c) for c in limit)
+        if mimic:
+            s += "    <mimic joint=\"%s\" multiplier=\"1\" offset=\"0\"/>\n" % mimic
+        return s + "  </joint>\n"
+
+    out = ["<?xml version=\"1.0\"?>\n",
+           "<!-- ARM5E (CSIP Light-Weight ARM5E) for panelsim. Written by scripts/make_models.py; edit that script,\n"
+           "     not this file. Kinematics: ../shared/FACTS.md (UWSim g500ARM5.urdf, on the DH model of the ARM5E).\n"
+           "     Link masses are ESTIMATES (not published; whole arm about 29 kg in air); inertias follow from the\n"
+           "     collision meshes at uniform density. Efforts and velocities are estimates too. -->\n",
+           "<robot name=\"arm5e\">\n",
+           "  <link name=\"base_link\"/>\n"]
+    out.append(joint("base_link_to_part0", "fixed", "base_link", "part0", (0, 0, 0), (0, 0, 0)))
+    out.append(link("part0"))
+    out.append("  <link name=\"kinematic_base\"/>\n")
+    out.append(joint("part0_to_kinematic_base", "fixed", "part0", "kinematic_base", (0, 0, 0.13), (0, 0, 0)))
+    out.append(link("part1"))
+    out.append(joint("Slew", "revolute", "kinematic_base", "part1", (0, 0, 0), (0, 0, 0), (0, 0, 1), (-PI / 2, 0.5488, 60, 1.0)))
+    out.append(link("part2"))
+    out.append(joint("Shoulder", "revolute", "part1", "part2", (0.08052, 0, 0), (PI / 2, 0, 0), (0, 0, 1), (0, 1.58665, 120, 1.0)))
+    out.append(link("part3"))
+    out.append(joint("Elbow", "revolute", "part2", "part3", ELBOW, (0, 0, 0.139277274), (0, 0, 1), (0, 2.15294, 80, 1.0)))
+    out.append(link("part4_base"))
+    # The wrist has no limit in the URDF of UWSim; the arm's controller keeps it within ±π.
+    out.append(joint("JawRotate", "revolute", "part3", "part4_base", WRIST, (PI / 2, 0, 1.972222055), (0, 0, 1), (-PI, PI, 15, 1.0)))
+    out.append("  <link name=\"end_effector\"/>\n")
+    out.append(joint("part4_base_to_end_effector", "fixed", "part4_base", "end_effector", (0, 0, 0.1485), (0, 0, 0)))
+    out.append(link("part4_jaw1"))
+    out.append(joint("JawOpening", "revolute", "part4_base", "part4_jaw1", (-0.04, 0, 0.045), (0, 0, 0), (0, -1, 0), (-0.05816, 1.337696, 10, 1.0)))
+    out.append(link("part4_jaw2"))
+    out.append(joint("JawOpeningMimic", "revolute", "part4_base", "part4_jaw2", (0.04, 0, 0.045), (0, 0, 0), (0, 1, 0),
+                     (-0.05816, 1.337696, 10, 1.0), mimic="JawOpening"))
+    out.append("</robot>\n")
+    with open(os.path.join(ROOT, "worlds", "robots", "arm5e.urdf"), "w") as f:
+        f.write("".join(out))
+
+# ---------------------------------------------------------------- the panel and its devices
+# Object frames (z into the panel) as worlds' defaults place them on the panel (src/model/world_spec.hpp).
+VALVE_pMo = pose((0.144, -0.17, 0.1018), (PI, -0.25, 0))
+HOTSTAB_pMo = pose((-0.1486, -0.17, 0.146), (PI, 0.55, 0))
+MARKER_PLATES = [pose((0.27, -0.17, 0.04), (-PI / 4, 0, 0)), pose((-0.26, -0.17, 0.04), (-PI / 4, 0, 0))]
+
+def panel():
+    m = Mesh().box((-0.5, -0.4, -0.02), (0.5, 0.4, 0.0))        # 1.0 × 0.8 m board, front face at z = 0
+    # The valve's boss: from the end of its stem (9.7 cm behind the handle front) into the board.
+    m.cylinder(0.03, 0.097, 0.2, VALVE_pMo)
+    for plate in MARKER_PLATES:                                  # 45° plates carrying the object markers
+        m.box((-0.055, -0.055, -0.007), (0.055, 0.055, -0.001), plate)
+        m.box((-0.01, -0.055, -0.06), (0.01, -0.03, -0.007), plate)   # the plate's strut to the board
+    return m
+
+def valve_handle():
+    # In the object frame: a T-bar 8 cm long (Ø 14 mm) across x at the front, on a 9 cm stem (Ø 20 mm).
+    m = Mesh().rod((-0.04, 0, 0.007), (0.04, 0, 0.007), 0.007)
+    m.cylinder(0.01, 0.007, 0.097)
+    return m
+
+def hotstab_connector():
+    # Seated, in the object frame: handle (the grasp zone, 0-9 cm), a collar that stops at the
+    # socket face, and the probe that sits 12 cm deep in the socket.
+    m = Mesh().cylinder(0.015, 0.0, 0.09)
+    m.cylinder(0.025, 0.09, 0.10)
+    m.cylinder(0.015, 0.10, 0.22)
+    return m
+
+def hotstab_socket():
+    # The receptacle: a housing with a bore (Ø 34 mm for the Ø 30 mm probe) from the face at 10 cm.
+    return Mesh().tube(0.017, 0.045, 0.10, 0.26, segments=32)
+
+def hull():
+    # Girona 500 envelope, 1.5 × 1.0 × 1.0 m, centred on the vehicle frame.
+    return Mesh().box((-0.75, -0.5, -0.5), (0.75, 0.5, 0.5))
+
+def main():
+    os.makedirs(os.path.join(ROOT, "meshes"), exist_ok=True)
+    os.makedirs(os.path.join(ROOT, "worlds", "robots"), exist_ok=True)
+    links = arm_links()
+    for name, mesh in links.items():
+        mesh.write("arm5e_%s.obj" % name, "ARM5E link %s, in the link frame" % name)
+    write_urdf(links)
+    panel().write("panel.obj", "panel board with valve boss and marker plates, in the panel frame")
+    valve_handle().write("valve_handle.obj", "valve T-bar handle and stem, in the valve object frame")
+    hotstab_connector().write("hotstab_connector.obj", "hot-stab connector, seated, in its object frame")
+    hotstab_socket().write("hotstab_socket.obj", "hot-stab receptacle housing, in the hot-stab object frame")
+    hull().write("girona500_hull.obj", "Girona 500 hull envelope, in the vehicle frame")
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,14 @@
+#pragma once
+// Each subcommand lives in its own file and registers itself on the application here.
+#include <CLI/CLI.hpp>
+
+namespace panelsim::cli {
+
+// Thrown by a command's callback to end the program with a status other than 0.
+struct ExitStatus {
+  int status;
+};
+
+void addInfoCommand(CLI::App& app);
+
+}  // namespace panelsim::cli

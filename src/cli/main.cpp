@@ -1,0 +1,36 @@
+// panelsim: simulated autonomous underwater intervention on a subsea panel.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "core/error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "panelsim: a 4-DOF ARM5E arm on a Girona 500 AUV, docked at a subsea panel, opens and closes a valve and\n"
+      "unplugs and plugs a hot-stab connector, guided by a camera watching a marker on its gripper.\n"
+      "Worlds are YAML files (worlds/README.md); every command reads one, worlds/tank.yaml by default.\n"
+      "Exit status: 0 success, 1 a task or check failed, 2 bad input (with file:line: key: reason).",
+      "panelsim"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "panelsim 0.1.0");
+  panelsim::cli::addInfoCommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;  // bad command line: the same status as any other bad input
+  } catch (const panelsim::cli::ExitStatus& e) {
+    return e.status;
+  } catch (const panelsim::core::InputError& e) {
+    std::cerr << "panelsim: " << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,310 @@
+#include "core/yaml.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+namespace panelsim::core {
+
+std::string Bound::violation(double value) const {
+  if (!std::isfinite(value)) return "must be a finite number, got " + formatNumber(value);
+  const bool belowMin = minExclusive ? value <= min : value < min;
+  if (belowMin || value > max) {
+    std::string want;
+    if (std::isfinite(min) && std::isfinite(max)) {
+      want = "must be in [" + formatNumber(min) + ", " + formatNumber(max) + "]";
+    } else if (std::isfinite(min)) {
+      want = std::string("must be ") + (minExclusive ? "> " : ">= ") + formatNumber(min);
+    } else {
+      want = "must be <= " + formatNumber(max);
+    }
+    return want + ", got " + formatNumber(value);
+  }
+  return "";
+}
+
+YamlMap YamlMap::loadFile(const std::filesystem::path& file) {
+  const std::string name = file.string();
+  if (!std::filesystem::exists(file)) throw InputError({name, 0}, "", "no such file");
+  if (std::filesystem::is_directory(file)) throw InputError({name, 0}, "", "is a folder, not a YAML file");
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(name);
+  } catch (const YAML::ParserException& e) {
+    throw InputError({name, e.mark.line + 1}, "", "broken YAML: " + e.msg);
+  } catch (const YAML::Exception& e) {
+    throw InputError({name, 0}, "", std::string("cannot read: ") + e.what());
+  }
+  if (!root.IsMap()) {
+    throw InputError({name, root.Mark().line + 1}, "", "the top level must be a mapping of keys to values");
+  }
+  return YamlMap(root, name, "");
+}
+
+YamlMap::YamlMap(YAML::Node node, std::string file, std::string keyPath)
+    : node_(std::move(node)), file_(std::make_shared<const std::string>(std::move(file))), path_(std::move(keyPath)) {
+  line_ = node_.Mark().line >= 0 ? node_.Mark().line + 1 : 0;
+}
+
+// Lookups go through a const node: yaml-cpp's non-const operator[] would insert the key.
+bool YamlMap::has(const std::string& key) const {
+  const YAML::Node& n = node_;
+  return n.IsMap() && n[key].IsDefined();
+}
+
+std::string YamlMap::keyPath(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+
+SourceLocation YamlMap::location(const std::string& key) const {
+  // The line of the key itself (a block value starts on the line after it).
+  if (has(key)) {
+    for (const auto& kv : node_) {
+      if (kv.first.Scalar() == key && kv.first.Mark().line >= 0) return {*file_, kv.first.Mark().line + 1};
+    }
+  }
+  return {*file_, line_};
+}
+
+InputError YamlMap::error(const std::string& key, const std::string& message) const {
+  return InputError(location(key), keyPath(key), message);
+}
+
+YAML::Node YamlMap::value(const std::string& key) {
+  known_.insert(key);
+  const YAML::Node& n = node_;
+  return has(key) ? n[key] : YAML::Node(YAML::NodeType::Undefined);
+}
+
+namespace {
+const char* kindName(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Map: return "a mapping";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Null: return "nothing";
+    default: return "a single value";
+  }
+}
+}  // namespace
+
+double YamlMap::number(const std::string& key, const YAML::Node& n, Bound bound) const {
+  if (!n.IsScalar()) throw error(key, std::string("expected a number, got ") + kindName(n));
+  double v = 0.0;
+  const std::string text = n.Scalar();
+  // yaml-cpp reads ".nan"/".inf"; also catch plain "nan"/"inf", which users do write.
+  std::string lower = text;
+  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (lower == "nan" || lower == ".nan") {
+    v = std::nan("");
+  } else if (lower == "inf" || lower == ".inf" || lower == "+inf" || lower == "+.inf") {
+    v = INFINITY;
+  } else if (lower == "-inf" || lower == "-.inf") {
+    v = -INFINITY;
+  } else if (lower.size() > 3 && lower.compare(lower.size() - 3, 3, "deg") == 0) {
+    // Angles may be written in degrees with a suffix ("5deg"); panelsim works in radians.
+    YAML::Node prefix(text.substr(0, text.size() - 3));
+    if (!YAML::convert<double>::decode(prefix, v)) throw error(key, "expected a number, got '" + text + "'");
+    v *= M_PI / 180.0;
+  } else if (!YAML::convert<double>::decode(n, v)) {
+    throw error(key, "expected a number, got '" + text + "'");
+  }
+  if (const std::string bad = bound.violation(v); !bad.empty()) throw error(key, bad);
+  return v;
+}
+
+void YamlMap::read(const std::string& key, double& out, Bound bound) {
+  const YAML::Node n = value(key);
+  if (n) out = number(key, n, bound);
+}
+
+void YamlMap::read(const std::string& key, int& out, Bound bound) {
+  const YAML::Node n = value(key);
+  if (!n) return;
+  const double v = number(key, n, bound);
+  if (v != std::floor(v) || std::abs(v) > 2e9) throw error(key, "expected a whole number, got " + n.Scalar());
+  out = static_cast<int>(v);
+}
+
+void YamlMap::read(const std::string& key, bool& out) {
+  const YAML::Node n = value(key);
+  if (!n) return;
+  if (!n.IsScalar() || !YAML::convert<bool>::decode(n, out)) {
+    throw error(key, "expected true or false, got " + (n.IsScalar() ? "'" + n.Scalar() + "'" : std::string(kindName(n))));
+  }
+}
+
+void YamlMap::read(const std::string& key, std::string& out) {
+  const YAML::Node n = value(key);
+  if (!n) return;
+  if (!n.IsScalar()) throw error(key, std::string("expected a word, got ") + kindName(n));
+  out = n.Scalar();
+}
+
+void YamlMap::read(const std::string& key, std::vector<double>& out, Bound bound) {
+  const YAML::Node n = value(key);
+  if (!n) return;
+  if (!n.IsSequence()) throw error(key, std::string("expected a list of numbers, got ") + kindName(n));
+  std::vector<double> values;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string element = key + "[" + std::to_string(i) + "]";
+    if (!n[i].IsScalar()) throw InputError(location(key), keyPath(element), std::string("expected a number, got ") + kindName(n[i]));
+    double v = 0.0;
+    try {
+      v = number(key, n[i], bound);
+    } catch (const InputError& e) {
+      // Re-locate the message at the element.
+      const std::string what = e.what();
+      const auto at = what.find(keyPath(key) + ": ");
+      throw InputError(location(key), keyPath(element), at == std::string::npos ? what : what.substr(at + keyPath(key).size() + 2));
+    }
+    values.push_back(v);
+  }
+  out = std::move(values);
+}
+
+void YamlMap::read(const std::string& key, Vec3& out, Bound bound) {
+  std::vector<double> v;
+  read(key, v, bound);
+  if (!has(key)) return;
+  if (v.size() != 3) throw error(key, "expected a list of 3 numbers, got " + std::to_string(v.size()));
+  out = Vec3(v[0], v[1], v[2]);
+}
+
+void YamlMap::readUniform(const std::string& key, std::vector<double>& out, std::size_t n, Bound bound) {
+  const YAML::Node& self = node_;
+  const YAML::Node node = has(key) ? self[key] : YAML::Node(YAML::NodeType::Undefined);
+  if (node && node.IsScalar()) {
+    double v = 0.0;
+    read(key, v, bound);
+    out.assign(n, v);
+    return;
+  }
+  std::vector<double> v;
+  read(key, v, bound);
+  if (!has(key)) return;
+  if (v.size() != n) throw error(key, "expected " + std::to_string(n) + " numbers (or one for all), got " + std::to_string(v.size()));
+  out = std::move(v);
+}
+
+void YamlMap::read(const std::string& key, Pose& out) {
+  if (!has(key)) {
+    known_.insert(key);
+    return;
+  }
+  YamlMap m = map(key);
+  Vec3 xyz = out.translation();
+  Vec3 rpy = rpyFromRotation(out.linear());
+  m.read("xyz", xyz);
+  m.read("rpy", rpy);
+  m.finish();
+  out = makePose(xyz, rpy);
+}
+
+void YamlMap::readPath(const std::string& key, std::filesystem::path& out) {
+  std::string text;
+  read(key, text);
+  if (!has(key)) return;
+  if (text.empty()) throw error(key, "expected a file name, got an empty string");
+  std::filesystem::path p(text);
+  if (p.is_relative()) p = std::filesystem::path(*file_).parent_path() / p;
+  if (!std::filesystem::exists(p)) throw error(key, "no such file: " + p.string());
+  out = p.lexically_normal();
+}
+
+void YamlMap::require(const std::string& key) const {
+  if (!has(key)) throw InputError(location(key), keyPath(key), "missing (this key is required)");
+}
+
+YamlMap YamlMap::map(const std::string& key) {
+  const YAML::Node n = value(key);
+  if (n && !n.IsMap() && !n.IsNull()) throw error(key, std::string("expected a mapping of keys to values, got ") + kindName(n));
+  YamlMap sub(n && n.IsMap() ? n : YAML::Node(YAML::NodeType::Map), "", keyPath(key));
+  sub.file_ = file_;
+  // An absent or empty map has no position of its own: its errors point at its parent.
+  sub.line_ = n && n.Mark().line >= 0 ? n.Mark().line + 1 : location(key).line;
+  return sub;
+}
+
+std::vector<std::string> YamlMap::keys() const {
+  std::vector<std::string> out;
+  if (!node_.IsMap()) return out;
+  for (const auto& kv : node_) out.push_back(kv.first.as<std::string>());
+  return out;
+}
+
+namespace {
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+}  // namespace
+
+void YamlMap::finish() const {
+  if (!node_.IsMap()) return;
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.as<std::string>();
+    if (known_.count(key)) continue;
+    std::string hint;
+    std::size_t best = 3;
+    for (const auto& k : known_) {
+      if (const std::size_t d = editDistance(key, k); d < best) {
+        best = d;
+        hint = k;
+      }
+    }
+    std::string message = "unknown key";
+    if (!hint.empty()) {
+      message += " (did you mean '" + hint + "'?)";
+    } else if (!known_.empty()) {
+      std::string all;
+      for (const auto& k : known_) all += (all.empty() ? "" : ", ") + k;
+      message += " (known here: " + all + ")";
+    }
+    throw InputError({*file_, kv.first.Mark().line + 1}, keyPath(key), message);
+  }
+}
+
+void setByPath(YAML::Node root, const std::string& keyPath, const YAML::Node& value) {
+  std::stringstream parts(keyPath);
+  std::string part;
+  std::vector<std::string> keys;
+  while (std::getline(parts, part, '.')) keys.push_back(part);
+  if (keys.empty() || keyPath.empty()) throw InputError("empty key path");
+  // Walk maps by key and lists by index ("arm.encoders.offset.1"), creating maps on the way.
+  YAML::Node node = root;
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    const std::string& key = keys[i];
+    const bool last = i + 1 == keys.size();
+    if (node.IsSequence()) {
+      char* end = nullptr;
+      const long index = std::strtol(key.c_str(), &end, 10);
+      if (*end != '\0' || index < 0 || static_cast<std::size_t>(index) >= node.size()) {
+        throw InputError({}, keyPath, "'" + key + "' is not an index of a list of " + std::to_string(node.size()));
+      }
+      if (last) {
+        node[static_cast<std::size_t>(index)] = value;
+        return;
+      }
+      node.reset(node[static_cast<std::size_t>(index)]);
+      continue;
+    }
+    if (node.IsScalar()) throw InputError({}, keyPath, "'" + keys[i - 1] + "' holds a value, not a mapping");
+    if (last) {
+      node[key] = value;
+      return;
+    }
+    if (!node[key]) node[key] = YAML::Node(YAML::NodeType::Map);
+    node.reset(node[key]);
+  }
+}
+
+}  // namespace panelsim::core

@@ -1,0 +1,423 @@
+// Reading world files (the schema is documented in worlds/README.md) and compiling them into the
+// constant World model.
+#include <cmath>
+#include <map>
+
+#include "core/yaml.hpp"
+#include "model/world.hpp"
+
+namespace panelsim::model {
+
+using core::Bound;
+using core::YamlMap;
+
+const char* taskName(Task task) { return task == Task::Valve ? "valve" : "hotstab"; }
+
+JointVector World::initialArmPosture(Task t) const {
+  const auto& p = task(t).initialPosture;
+  JointVector q(arm.dof());
+  for (int i = 0; i < arm.dof(); ++i) q[i] = p[i];
+  return q;
+}
+
+double World::initialJaw(Task t) const { return task(t).initialPosture[arm.dof()]; }
+
+namespace {
+
+// Where each key that is checked after reading was written, so later checks stay located.
+using Locations = std::map<std::string, core::SourceLocation>;
+
+void readMesh(YamlMap& m, const std::string& key, MeshRef& ref, Locations& where) {
+  if (!m.take(key)) return;
+  where[m.keyPath(key)] = m.location(key);
+  if (m.node()[key].IsScalar()) {
+    m.readPath(key, ref.file);
+    return;
+  }
+  YamlMap r = m.map(key);
+  r.require("file");
+  r.readPath("file", ref.file);
+  r.read("scale", ref.scale, Bound::positive());
+  r.read("origin", ref.origin);
+  r.finish();
+}
+
+void readValve(YamlMap m, ValveSpec& v, Locations& where) {
+  m.read("pose", v.pMo);
+  readMesh(m, "mesh", v.mesh, where);
+  m.read("mass", v.mass, Bound::positive());
+  m.read("breakaway_torque", v.breakawayTorque, Bound::nonNegative());
+  m.read("viscous_friction", v.viscousFriction, Bound::nonNegative());
+  m.read("range", v.range, Bound{0.0, 2.0 * M_PI, true});
+  m.read("initial_angle", v.initialAngle, Bound::range(0.0, 2.0 * M_PI));
+  m.finish();
+  if (v.initialAngle > v.range) throw m.error("initial_angle", "must be within range (" + core::formatNumber(v.range) + ")");
+}
+
+void readHotStab(YamlMap m, HotStabSpec& h, Locations& where) {
+  m.read("pose", h.pMo);
+  readMesh(m, "connector_mesh", h.connectorMesh, where);
+  readMesh(m, "socket_mesh", h.socketMesh, where);
+  m.read("mass", h.mass, Bound::positive());
+  m.read("insertion_length", h.insertionLength, Bound::positive());
+  m.read("insertion_friction", h.insertionFriction, Bound::nonNegative());
+  m.read("detent_force", h.detentForce, Bound::nonNegative());
+  m.read("detent_travel", h.detentTravel, Bound::positive());
+  m.finish();
+  if (h.detentTravel >= h.insertionLength) throw m.error("detent_travel", "must be shorter than insertion_length");
+}
+
+void readPanel(YamlMap m, PanelSpec& p, Locations& where) {
+  m.read("pose", p.wMp);
+  readMesh(m, "mesh", p.mesh, where);
+  readValve(m.map("valve"), p.valve, where);
+  readHotStab(m.map("hotstab"), p.hotstab, where);
+  m.finish();
+}
+
+void readVehicle(YamlMap m, VehicleSpec& v, Locations& where) {
+  m.readChoice<BaseMode>("mode", v.mode, {{"fixed", BaseMode::Fixed}, {"docked", BaseMode::Docked}});
+  m.read("pose", v.wMa);
+  readMesh(m, "mesh", v.mesh, where);
+  m.read("mass", v.mass, Bound::positive());
+  m.read("com", v.com);
+  m.read("inertia", v.inertia, Bound::positive());
+  m.read("added_mass", v.addedMass, Bound::nonNegative());
+  m.read("linear_damping_rotational", v.linearDampingRotational, Bound::nonNegative());
+  m.read("quadratic_damping_linear", v.quadraticDampingLinear, Bound::nonNegative());
+  m.read("quadratic_damping_rotational", v.quadraticDampingRotational, Bound::nonNegative());
+  m.read("drag_coefficient", v.dragCoefficient, Bound::nonNegative());
+  m.read("projected_area", v.projectedArea, Bound::nonNegative());
+  YamlMap d = m.map("dock");
+  d.read("linear_stiffness", v.dock.linearStiffness, Bound::positive());
+  d.read("angular_stiffness", v.dock.angularStiffness, Bound::positive());
+  d.read("linear_damping", v.dock.linearDamping, Bound::nonNegative());
+  d.read("angular_damping", v.dock.angularDamping, Bound::nonNegative());
+  d.finish();
+  m.finish();
+}
+
+void readGaussMarkov(YamlMap m, GaussMarkovSpec& g) {
+  m.read("mean", g.mean);
+  m.read("sigma", g.sigma, Bound::nonNegative());
+  m.read("mu", g.mu, Bound::positive());
+  m.read("min", g.min);
+  m.read("max", g.max);
+  m.finish();
+  if (g.min > g.max) throw m.error("min", "must not exceed max");
+  if (g.mean < g.min || g.mean > g.max) throw m.error("mean", "must lie within [min, max]");
+}
+
+void readCurrent(YamlMap m, CurrentSpec& c) {
+  m.readChoice<CurrentModel>("model", c.model,
+                             {{"none", CurrentModel::None}, {"constant", CurrentModel::Constant}, {"gauss_markov", CurrentModel::GaussMarkov}});
+  m.read("speed", c.speed, Bound::nonNegative());
+  m.read("heading", c.heading);
+  m.read("elevation", c.elevation, Bound::range(-M_PI / 2, M_PI / 2));
+  YamlMap gm = m.map("gauss_markov");
+  readGaussMarkov(gm.map("speed"), c.gmSpeed);
+  readGaussMarkov(gm.map("heading"), c.gmHeading);
+  readGaussMarkov(gm.map("elevation"), c.gmElevation);
+  gm.finish();
+  if (m.has("gauss_markov") && c.model != CurrentModel::GaussMarkov) {
+    throw m.error("gauss_markov", "is given but model is not gauss_markov");
+  }
+  if (c.gmSpeed.min < 0.0) c.gmSpeed.min = 0.0;  // a speed is never negative
+  m.read("water_density", c.waterDensity, Bound::positive());
+  m.finish();
+}
+
+// Lists of mappings (harmonics, sinusoids, table rows) are read entry by entry.
+template <class F>
+void readList(YamlMap& parent, const std::string& key, F&& readEntry) {
+  const YAML::Node list = parent.take(key);
+  if (!list) return;
+  if (!list.IsSequence()) throw parent.error(key, "expected a list");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string path = parent.keyPath(key) + "." + std::to_string(i);
+    if (!list[i].IsMap()) throw core::InputError({parent.file(), list[i].Mark().line + 1}, path, "expected a mapping of keys to values");
+    YamlMap entry(list[i], parent.file(), path);
+    readEntry(entry);
+    entry.finish();
+  }
+}
+
+void readCurrentSection(YamlMap m, CurrentSpec& c) {
+  // Harmonics are a list; read them before the rest so finish() knows the key.
+  readList(m, "harmonics", [&](YamlMap& e) {
+    HarmonicSpec h;
+    e.read("amplitude", h.amplitude, Bound::nonNegative());
+    e.read("period", h.period, Bound::positive());
+    e.read("phase", h.phase);
+    e.read("heading", h.heading);
+    e.read("elevation", h.elevation, Bound::range(-M_PI / 2, M_PI / 2));
+    c.harmonics.push_back(h);
+  });
+  readCurrent(m, c);
+}
+
+int axisIndex(const YamlMap& e, const std::string& key, const std::string& word) {
+  const char* names[] = {"x", "y", "z", "roll", "pitch", "yaw"};
+  for (int i = 0; i < 6; ++i)
+    if (word == names[i]) return i;
+  throw e.error(key, "'" + word + "' is not one of: x, y, z, roll, pitch, yaw");
+}
+
+void readPerturbation(YamlMap m, PerturbationSpec& p) {
+  m.readChoice<PerturbationKind>("kind", p.kind, {{"wrench", PerturbationKind::Wrench}, {"displacement", PerturbationKind::Displacement}});
+  readList(m, "sinusoids", [&](YamlMap& e) {
+    SinusoidSpec s;
+    std::string axis = "x";
+    e.require("axis");
+    e.read("axis", axis);
+    s.axis = axisIndex(e, "axis", axis);
+    e.read("amplitude", s.amplitude);
+    e.read("period", s.period, Bound::positive());
+    e.read("phase", s.phase);
+    p.sinusoids.push_back(s);
+  });
+  readList(m, "table", [&](YamlMap& e) {
+    PerturbationSample row;
+    e.require("t");
+    e.require("values");
+    e.read("t", row.time, Bound::nonNegative());
+    e.read("values", row.values);
+    if (row.values.size() != 6) throw e.error("values", "expected 6 numbers (x y z roll pitch yaw), got " + std::to_string(row.values.size()));
+    if (!p.table.empty() && row.time <= p.table.back().time) throw e.error("t", "times must increase down the table");
+    p.table.push_back(row);
+  });
+  m.finish();
+}
+
+void readArm(YamlMap m, ArmSpec& a, Locations& where) {
+  where["arm.urdf"] = m.location("urdf");
+  m.readPath("urdf", a.urdf);
+  m.read("base_link", a.baseLink);
+  m.read("tip_link", a.tipLink);
+  m.read("mount", a.aMb);
+  for (const char* key : {"torque_limit", "torque_constant"}) where[m.keyPath(key)] = m.location(key);
+  m.read("torque_limit", a.torqueLimit, Bound::positive());
+  m.read("torque_constant", a.torqueConstant, Bound::positive());
+  m.read("jaw_torque_limit", a.jawTorqueLimit, Bound::positive());
+  YamlMap e = m.map("encoders");
+  for (const char* key : {"offset", "drift"}) {
+    where[e.keyPath(key)] = e.location(key);
+    e.readUniform(key, key == std::string("offset") ? a.encoders.offset : a.encoders.drift, a.encoders.offset.size());
+  }
+  e.read("noise", a.encoders.noise, Bound::nonNegative());
+  e.read("resolution", a.encoders.resolution, Bound::nonNegative());
+  e.finish();
+  m.finish();
+}
+
+void readCamera(YamlMap m, CameraSpec& c) {
+  m.readChoice<CameraMount>("mount", c.mount, {{"arm_base", CameraMount::ArmBase}, {"vehicle", CameraMount::Vehicle}});
+  m.read("pose", c.pose);
+  m.read("width", c.width, Bound{0.0, 10000.0, true});
+  m.read("height", c.height, Bound{0.0, 10000.0, true});
+  m.read("fx", c.fx, Bound::positive());
+  m.read("fy", c.fy, Bound::positive());
+  m.read("cx", c.cx);
+  m.read("cy", c.cy);
+  m.read("distortion", c.distortion);
+  if (c.distortion.size() != 4 && c.distortion.size() != 5 && c.distortion.size() != 8) {
+    throw m.error("distortion", "expected 4, 5 or 8 coefficients (OpenCV's k1 k2 p1 p2 [k3 [k4 k5 k6]])");
+  }
+  m.read("rate_hz", c.rateHz, Bound::positive());
+  m.finish();
+}
+
+void readMarker(YamlMap m, MarkerSpec& k, Locations& where) {
+  where[m.keyPath("attached_to")] = m.location("attached_to");
+  m.read("attached_to", k.attachedTo);
+  m.read("object", k.object);
+  m.read("pose", k.pose);
+  m.read("size", k.size, Bound::positive());
+  m.read("dictionary", k.dictionary);
+  m.read("id", k.id, Bound::nonNegative());
+  m.finish();
+  if (k.attachedTo.empty()) throw m.error("attached_to", "missing: an arm link name or 'panel'");
+  if (!k.object.empty() && k.object != "valve" && k.object != "hotstab") throw m.error("object", "'" + k.object + "' is not one of: valve, hotstab");
+  if (!k.object.empty() && k.attachedTo != "panel") throw m.error("object", "only a marker attached to the panel locates a device");
+  static const char* dictionaries[] = {"DICT_4X4_50", "DICT_4X4_100", "DICT_5X5_50", "DICT_6X6_50", "DICT_ARUCO_ORIGINAL"};
+  bool known = false;
+  std::string names;
+  for (const char* d : dictionaries) {
+    known = known || k.dictionary == d;
+    names += std::string(names.empty() ? "" : ", ") + d;
+  }
+  if (!known) throw m.error("dictionary", "'" + k.dictionary + "' is not one of: " + names);
+}
+
+// Maps of named entries (cameras, markers): an entry with a default's name changes it.
+template <class T, class F>
+void readNamed(YamlMap m, std::vector<T>& entries, F&& readEntry) {
+  for (const std::string& name : m.keys()) {
+    auto it = std::find_if(entries.begin(), entries.end(), [&](const T& e) { return e.name == name; });
+    if (it == entries.end()) {
+      entries.push_back(T{});
+      entries.back().name = name;
+      it = entries.end() - 1;
+    }
+    readEntry(m.map(name), *it);
+  }
+  m.finish();
+}
+
+void readVision(YamlMap m, VisionSpec& v) {
+  m.readChoice<VisionMode>("mode", v.mode, {{"image", VisionMode::Image}, {"corners", VisionMode::Corners}, {"ideal", VisionMode::Ideal}});
+  m.read("pixel_noise", v.pixelNoise, Bound::nonNegative());
+  m.finish();
+}
+
+void readController(YamlMap m, ControllerSpec& c, Locations& where) {
+  m.read("cartesian_gain", c.cartesianGain, Bound::positive());
+  m.read("waypoint_tolerance", c.waypointTolerance, Bound::positive());
+  m.read("waypoint_timeout", c.waypointTimeout, Bound::positive());
+  m.read("max_joint_velocity", c.maxJointVelocity, Bound::positive());
+  m.read("damping", c.damping, Bound::nonNegative());
+  where[m.keyPath("preferred_posture")] = m.location("preferred_posture");
+  m.read("preferred_posture", c.preferredPosture);
+  m.read("visual_kinematic_controller", c.visualKinematicController);
+  m.readChoice<ValveStopMode>("valve_stop", c.valveStop, {{"current", ValveStopMode::Current}, {"position", ValveStopMode::Position}});
+  m.read("wrist_velocity", c.wristVelocity, Bound::positive());
+  m.read("right_limit", c.rightLimit);
+  m.read("left_limit", c.leftLimit);
+  m.read("current_threshold", c.currentThreshold, Bound::positive());
+  m.read("valve_gripper", c.valveGripper, Bound::range(0.0, 1.0));
+  m.read("hotstab_gripper", c.hotstabGripper, Bound::range(0.0, 1.0));
+  m.finish();
+  if (c.leftLimit >= c.rightLimit) throw m.error("left_limit", "must be below right_limit");
+}
+
+void readTask(YamlMap m, TaskSpec& t, Locations& where) {
+  where[m.keyPath("initial_posture")] = m.location("initial_posture");
+  m.read("initial_posture", t.initialPosture);
+  YamlMap w = m.map("waypoints");
+  for (auto& wp : t.waypoints) w.read(wp.name, wp.offset, Bound::range(-0.5, 0.5));
+  w.finish();
+  m.finish();
+}
+
+void readRoot(YamlMap root, WorldSpec& w, Locations& where) {
+  root.read("name", w.name);
+  YamlMap rates = root.map("rates");
+  rates.read("physics_hz", w.rates.physicsHz, Bound::range(100.0, 100000.0));
+  rates.read("control_hz", w.rates.controlHz, Bound::positive());
+  rates.finish();
+  if (w.rates.controlHz > w.rates.physicsHz) throw rates.error("control_hz", "must not exceed physics_hz");
+  readPanel(root.map("panel"), w.panel, where);
+  readVehicle(root.map("vehicle"), w.vehicle, where);
+  readCurrentSection(root.map("current"), w.current);
+  readPerturbation(root.map("perturbation"), w.perturbation);
+  readArm(root.map("arm"), w.arm, where);
+  readNamed(root.map("cameras"), w.cameras, [](YamlMap m, CameraSpec& c) { readCamera(std::move(m), c); });
+  readNamed(root.map("markers"), w.markers, [&](YamlMap m, MarkerSpec& k) { readMarker(std::move(m), k, where); });
+  readVision(root.map("vision"), w.vision);
+  readController(root.map("controller"), w.controller, where);
+  YamlMap tasks = root.map("tasks");
+  readTask(tasks.map("valve"), w.tasks.valve, where);
+  readTask(tasks.map("hotstab"), w.tasks.hotstab, where);
+  tasks.finish();
+  root.finish();
+}
+
+YamlMap openWithOverrides(const std::filesystem::path& file, const std::vector<Override>& overrides) {
+  YamlMap root = YamlMap::loadFile(file);
+  for (const auto& [path, value] : overrides) {
+    try {
+      core::setByPath(root.node(), path, YAML::Load(value));
+    } catch (const YAML::Exception& e) {
+      throw core::InputError({}, path, "override value '" + value + "' is not YAML: " + e.msg);
+    }
+  }
+  return root;
+}
+
+// Checks that need the loaded arm (vector sizes per joint, link names), located at their keys.
+void checkAgainstArm(const WorldSpec& w, const ArmModel& arm, const Locations& where) {
+  const auto at = [&](const std::string& key) {
+    const auto it = where.find(key);
+    return it == where.end() ? core::SourceLocation{w.source.string(), 0} : it->second;
+  };
+  const auto sized = [&](const std::string& key, const std::vector<double>& v, std::size_t n, const std::string& what) {
+    if (v.size() != n) {
+      throw core::InputError(at(key), key, "expected " + std::to_string(n) + " values (" + what + "), got " + std::to_string(v.size()));
+    }
+  };
+  const std::size_t n = arm.dof();
+  sized("arm.torque_limit", w.arm.torqueLimit, n, "one per arm joint");
+  sized("arm.torque_constant", w.arm.torqueConstant, n, "one per arm joint");
+  sized("arm.encoders.offset", w.arm.encoders.offset, n, "one per arm joint");
+  sized("arm.encoders.drift", w.arm.encoders.drift, n, "one per arm joint");
+  sized("controller.preferred_posture", w.controller.preferredPosture, n, "one per arm joint");
+  const std::size_t withJaw = n + (arm.gripperJoint >= 0 ? 1 : 0);
+  sized("tasks.valve.initial_posture", w.tasks.valve.initialPosture, withJaw, "the arm joints, then the jaw");
+  sized("tasks.hotstab.initial_posture", w.tasks.hotstab.initialPosture, withJaw, "the arm joints, then the jaw");
+  for (const auto& [key, task] : {std::pair<std::string, const TaskSpec*>{"tasks.valve.initial_posture", &w.tasks.valve},
+                                  {"tasks.hotstab.initial_posture", &w.tasks.hotstab}}) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const Joint& j = arm.armJoint(static_cast<int>(i));
+      if (task->initialPosture[i] < j.lower - 1e-9 || task->initialPosture[i] > j.upper + 1e-9) {
+        throw core::InputError(at(key), key + "[" + std::to_string(i) + "]",
+                               "joint " + j.name + " at " + core::formatNumber(task->initialPosture[i]) + " is outside its limits [" +
+                                   core::formatNumber(j.lower) + ", " + core::formatNumber(j.upper) + "]");
+      }
+    }
+  }
+  for (const auto& marker : w.markers) {
+    if (marker.attachedTo != "panel" && arm.linkIndex(marker.attachedTo) < 0) {
+      const std::string key = "markers." + marker.name + ".attached_to";
+      throw core::InputError(at(key), key, "'" + marker.attachedTo + "' is neither 'panel' nor a link of " + arm.source);
+    }
+  }
+}
+
+// Runs a load step, re-locating its error at the world key that named the file.
+template <class F>
+auto located(const Locations& where, const std::string& key, F&& step) {
+  try {
+    return step();
+  } catch (const core::InputError& e) {
+    const auto it = where.find(key);
+    if (it == where.end()) throw;
+    throw core::InputError(it->second, key, e.what());
+  }
+}
+
+std::shared_ptr<const World> compile(WorldSpec spec, const Locations& where) {
+  auto world = std::make_shared<World>();
+  world->arm = located(where, "arm.urdf", [&] { return loadArmModel(spec.arm.urdf, spec.arm.baseLink, spec.arm.tipLink, MeshPolicy::Require); });
+  checkAgainstArm(spec, world->arm, where);
+  world->analyticIk = SlewPlanarIk::fromModel(world->arm);
+  world->panelMesh = located(where, "panel.mesh", [&] { return loadMesh(spec.panel.mesh); });
+  world->valveMesh = located(where, "panel.valve.mesh", [&] { return loadMesh(spec.panel.valve.mesh); });
+  world->connectorMesh = located(where, "panel.hotstab.connector_mesh", [&] { return loadMesh(spec.panel.hotstab.connectorMesh); });
+  world->socketMesh = located(where, "panel.hotstab.socket_mesh", [&] { return loadMesh(spec.panel.hotstab.socketMesh); });
+  world->vehicleMesh = located(where, "vehicle.mesh", [&] { return loadMesh(spec.vehicle.mesh); });
+  world->spec = std::move(spec);
+  return world;
+}
+
+}  // namespace
+
+WorldSpec readWorldSpec(const std::filesystem::path& file, const std::filesystem::path& dataDir, const std::vector<Override>& overrides) {
+  WorldSpec w = defaultWorldSpec(dataDir);
+  w.source = file;
+  Locations where;
+  readRoot(openWithOverrides(file, overrides), w, where);
+  return w;
+}
+
+std::shared_ptr<const World> loadWorld(const std::filesystem::path& file, const std::filesystem::path& dataDir,
+                                       const std::vector<Override>& overrides) {
+  WorldSpec w = defaultWorldSpec(dataDir);
+  w.source = file;
+  Locations where;
+  readRoot(openWithOverrides(file, overrides), w, where);
+  return compile(std::move(w), where);
+}
+
+std::shared_ptr<const World> compileWorld(WorldSpec spec) { return compile(std::move(spec), {}); }
+
+}  // namespace panelsim::model

@@ -1,0 +1,54 @@
+#include "model/world_spec.hpp"
+
+#include <stdexcept>
+
+namespace panelsim::model {
+
+double TaskSpec::waypointOffset(const std::string& name) const {
+  for (const auto& w : waypoints)
+    if (w.name == name) return w.offset;
+  throw std::out_of_range("no waypoint named '" + name + "'");
+}
+
+WorldSpec defaultWorldSpec(const std::filesystem::path& dataDir) {
+  WorldSpec w;
+  const std::filesystem::path meshes = dataDir / "meshes";
+  w.arm.urdf = dataDir / "worlds" / "robots" / "arm5e.urdf";
+  w.panel.mesh.file = meshes / "panel.obj";
+  w.panel.valve.mesh.file = meshes / "valve_handle.obj";
+  w.panel.hotstab.connectorMesh.file = meshes / "hotstab_connector.obj";
+  w.panel.hotstab.socketMesh.file = meshes / "hotstab_socket.obj";
+  w.vehicle.mesh.file = meshes / "girona500_hull.obj";
+
+  CameraSpec camera;
+  camera.name = "arm_camera";
+  w.cameras.push_back(camera);
+
+  // The gripper marker lies on the outer face of the upper jaw, so it moves with the jaw opening
+  // (the paper's mMe(α)); its z axis points out of the face, toward the camera above.
+  MarkerSpec gripper;
+  gripper.name = "gripper";
+  gripper.attachedTo = "part4_jaw2";
+  gripper.pose = core::makePose({0.0065, 0.0, 0.06}, {0.0, 1.5707963267948966, 0.0});
+  gripper.size = 0.05;
+  gripper.id = 0;
+  w.markers.push_back(gripper);
+  // Object markers sit on plates beside each device, tilted 45° up toward the down-looking camera.
+  MarkerSpec valve;
+  valve.name = "valve_marker";
+  valve.attachedTo = "panel";
+  valve.object = "valve";
+  valve.pose = core::makePose({0.27, -0.17, 0.04}, {-0.7853981633974483, 0.0, 0.0});
+  valve.size = 0.08;
+  valve.id = 1;
+  w.markers.push_back(valve);
+  MarkerSpec hotstab = valve;
+  hotstab.name = "hotstab_marker";
+  hotstab.object = "hotstab";
+  hotstab.pose = core::makePose({-0.26, -0.17, 0.04}, {-0.7853981633974483, 0.0, 0.0});
+  hotstab.id = 2;
+  w.markers.push_back(hotstab);
+  return w;
+}
+
+}  // namespace panelsim::model

@@ -1,0 +1,250 @@
+#pragma once
+// What a world file says, as plain structs. The member initialisers ARE the defaults (the
+// default world is worlds/tank.yaml: fixed base, panel aligned with the arm); a world file states
+// only what differs. Units: metres, kilograms, seconds, radians, newtons, amperes.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/frames.hpp"
+#include "model/mesh.hpp"
+
+namespace panelsim::model {
+
+struct RatesSpec {
+  double physicsHz = 1000.0;
+  double controlHz = 50.0;  // arm controller, encoders and joint currents
+};
+
+// The valve: a T-bar handle on a stem, turning about the object z axis.
+struct ValveSpec {
+  // pMo: the valve's object frame on the panel (origin at the front of the handle, z along the
+  // stem into the panel). The default faces the arm's slew axis, 14.3° off the panel normal: a
+  // 4-DOF arm can only approach radially, so the real panel mounts each device that way.
+  core::Pose pMo = core::makePose({0.144, -0.17, 0.1018}, {3.141592653589793, -0.25, 0.0});
+  MeshRef mesh;                    // handle and stem, in the object frame
+  double mass = 0.3;               // kg, handle and stem
+  double breakawayTorque = 0.6;    // N·m of static friction to overcome before it turns
+  double viscousFriction = 0.3;    // N·m·s/rad once turning
+  double range = 1.5707963267948966;  // rad from closed (0) to open, at the end stops
+  double initialAngle = 0.0;       // rad; 0 is closed
+};
+
+// The hot-stab connector in its socket: prismatic along the object z axis.
+struct HotStabSpec {
+  // pMo: object frame on the panel (origin at the front of the handle when seated, z into the
+  // socket). Angled toward the slew axis like the valve.
+  core::Pose pMo = core::makePose({-0.1486, -0.17, 0.146}, {3.141592653589793, 0.55, 0.0});
+  MeshRef connectorMesh;          // in the object frame, seated
+  MeshRef socketMesh;             // receptacle housing, in the object frame
+  double mass = 1.2;              // kg
+  double insertionLength = 0.12;  // m of probe inside the socket when seated
+  double insertionFriction = 4.0; // N of Coulomb friction along the axis while inserted
+  double detentForce = 25.0;      // N to pull it out of, or push it past, the seated detent
+  double detentTravel = 0.01;     // m over which the detent acts, before the seat
+};
+
+struct PanelSpec {
+  // wMp: the centre of the panel's front face; z out of the face toward the vehicle, y up.
+  core::Pose wMp = core::makePose({1.07, 0.05, -0.9}, {1.5707963267948966, 0.0, -1.5707963267948966});
+  MeshRef mesh;  // the board, in the panel frame
+  ValveSpec valve;
+  HotStabSpec hotstab;
+};
+
+enum class BaseMode { Fixed, Docked };
+
+struct DockSpec {
+  double linearStiffness = 5000.0;   // N/m, each axis
+  double angularStiffness = 2000.0;  // N·m/rad, each axis
+  double linearDamping = 800.0;      // N·s/m
+  double angularDamping = 300.0;     // N·m·s/rad
+};
+
+// Girona 500 (UWSim vehicle dynamics config, ../shared/FACTS.md).
+struct VehicleSpec {
+  BaseMode mode = BaseMode::Fixed;
+  core::Pose wMa = core::Pose::Identity();  // rest pose (where the dock holds it)
+  MeshRef mesh;
+  double mass = 98.0;
+  core::Vec3 com{0.0, 0.0, 0.05};
+  core::Vec3 inertia{8.0, 8.0, 8.0};         // kg·m², diagonal
+  double addedMass = 49.0;                    // kg, per linear axis
+  double linearDampingRotational = 130.0;     // N·m·s/rad
+  double quadraticDampingLinear = 148.0;      // N·s²/m²
+  double quadraticDampingRotational = 180.0;  // N·m·s²/rad²
+  double dragCoefficient = 0.9;
+  core::Vec3 projectedArea{1.0, 1.5, 1.5};    // m², facing x, y, z of the vehicle (1.5 × 1.0 × 1.0 m)
+  DockSpec dock;
+};
+
+// A scalar driven by a first-order Gauss–Markov process, as in UUV Simulator:
+// x ← (1 − dt·mu)·x + dt·mu·mean + noise·N(0,1)·sqrt(dt), clamped to [min, max].
+struct GaussMarkovSpec {
+  double mean = 0.0;
+  double sigma = 0.0;  // stationary standard deviation
+  double mu = 0.1;     // 1/s: inverse correlation time
+  double min = -1e9;
+  double max = 1e9;
+};
+
+// A harmonic component (tide, waves): amplitude·sin(2π t / period + phase) along a heading.
+struct HarmonicSpec {
+  double amplitude = 0.0;  // m/s
+  double period = 10.0;    // s
+  double phase = 0.0;      // rad
+  double heading = 0.0;    // rad, direction of flow in the world x-y plane
+  double elevation = 0.0;  // rad, above the horizontal
+};
+
+enum class CurrentModel { None, Constant, GaussMarkov };
+
+// One global current vector, with no hidden switch: `none` means still water.
+struct CurrentSpec {
+  CurrentModel model = CurrentModel::None;
+  double speed = 0.0;     // m/s (constant model)
+  double heading = 0.0;   // rad (constant model)
+  double elevation = 0.0; // rad (constant model)
+  GaussMarkovSpec gmSpeed, gmHeading, gmElevation;  // gauss_markov model
+  std::vector<HarmonicSpec> harmonics;              // added to either model
+  double waterDensity = 1025.0;                     // kg/m³
+};
+
+enum class PerturbationKind { Wrench, Displacement };
+
+// A sinusoid on one of the six base axes (x y z roll pitch yaw, in the vehicle frame).
+struct SinusoidSpec {
+  int axis = 0;
+  double amplitude = 0.0;  // N or N·m (wrench), m or rad (displacement)
+  double period = 5.0;
+  double phase = 0.0;
+};
+
+// One row of a scripted time table, linearly interpolated; held after the last row.
+struct PerturbationSample {
+  double time = 0.0;
+  std::vector<double> values;  // six: x y z roll pitch yaw
+};
+
+// A scripted perturbation of the base, like the paper's base moved by hand in the tank.
+struct PerturbationSpec {
+  PerturbationKind kind = PerturbationKind::Wrench;
+  std::vector<SinusoidSpec> sinusoids;
+  std::vector<PerturbationSample> table;
+  bool active() const { return !sinusoids.empty() || !table.empty(); }
+};
+
+struct EncoderSpec {
+  std::vector<double> offset{0.0, 0.0, 0.0, 0.0};  // rad, per arm joint: miscalibration
+  std::vector<double> drift{0.0, 0.0, 0.0, 0.0};   // rad/s
+  double noise = 0.0;                              // rad, standard deviation
+  double resolution = 0.0;                         // rad per count (0: none)
+};
+
+struct ArmSpec {
+  std::filesystem::path urdf;  // default: worlds/robots/arm5e.urdf
+  std::string baseLink = "kinematic_base";
+  std::string tipLink = "end_effector";
+  // aMb: the arm base on the vehicle. The ARM5E hangs below the front of the hull, slew axis
+  // vertical: its base z points down and its x backward (so the arm reaches forward).
+  core::Pose aMb = core::makePose({0.6, 0.0, -0.55}, {0.0, 3.141592653589793, 0.0});
+  std::vector<double> torqueLimit{60.0, 120.0, 80.0, 15.0};  // N·m per arm joint (estimates)
+  std::vector<double> torqueConstant{10.0, 10.0, 10.0, 1.0}; // N·m/A: current = torque / constant
+  double jawTorqueLimit = 10.0;                              // N·m
+  EncoderSpec encoders;
+};
+
+enum class CameraMount { ArmBase, Vehicle };
+
+struct CameraSpec {
+  std::string name;
+  CameraMount mount = CameraMount::ArmBase;
+  // mount M c (optical frame: z forward). Default from UJI's code: bMc, looking down the arm.
+  core::Pose pose = core::makePose({-0.2, -0.1, -0.13}, {0.0, 0.0, -1.5707963267948966});
+  int width = 640;
+  int height = 480;
+  // The 1024×768 stereo camera of ../shared/FACTS.md (fx = 681.186) scaled to 640×480.
+  double fx = 425.74;
+  double fy = 425.74;
+  double cx = 320.0;
+  double cy = 240.0;
+  std::vector<double> distortion{0.0, 0.0, 0.0, 0.0, 0.0};  // OpenCV k1 k2 p1 p2 k3
+  double rateHz = 10.0;
+};
+
+struct MarkerSpec {
+  std::string name;
+  std::string attachedTo;  // an arm link name, or "panel"
+  std::string object;      // for panel markers: the device it locates ("valve", "hotstab"), else ""
+  core::Pose pose = core::Pose::Identity();  // parent M marker (z out of the marker's face)
+  double size = 0.06;       // m, side of the black square
+  std::string dictionary = "DICT_4X4_50";
+  int id = 0;
+};
+
+enum class VisionMode { Image, Corners, Ideal };
+
+struct VisionSpec {
+  VisionMode mode = VisionMode::Corners;
+  double pixelNoise = 0.5;  // px, standard deviation of corner noise (corners mode) or grey-level noise scale
+};
+
+enum class ValveStopMode { Current, Position };
+
+struct ControllerSpec {
+  double cartesianGain = 0.5;      // 1/s on the translation error
+  double waypointTolerance = 0.02; // m
+  double waypointTimeout = 30.0;   // s of simulated time per waypoint
+  double maxJointVelocity = 0.5;   // rad/s
+  double damping = 0.02;           // of the pseudo-inverse
+  std::vector<double> preferredPosture{0.0, 0.78, 0.78, 1.57};
+  bool visualKinematicController = true;
+  // Valve turning (UJI's grasping code).
+  ValveStopMode valveStop = ValveStopMode::Current;
+  double wristVelocity = 0.7;     // rad/s
+  double rightLimit = 2.0;        // rad: turn right (open) at most this far
+  double leftLimit = -1.0;        // rad
+  double currentThreshold = 1.0;  // A on the wrist
+  // Gripper commands, 0 closed to 1 open.
+  double valveGripper = 0.5;
+  double hotstabGripper = 0.9;
+};
+
+// A waypoint: a translation along the object's z axis (m), named as in the paper.
+struct WaypointSpec {
+  std::string name;
+  double offset = 0.0;
+};
+
+struct TaskSpec {
+  std::vector<double> initialPosture;  // slew, shoulder, elbow, wrist, jaw
+  std::vector<WaypointSpec> waypoints;
+  double waypointOffset(const std::string& name) const;  // throws std::out_of_range
+};
+
+struct TasksSpec {
+  TaskSpec valve{{0.0, 1.0, 1.4, 0.0, 0.0}, {{"pre_manipulation", -0.07}, {"manipulation", 0.03}}};
+  TaskSpec hotstab{{0.0, 0.4, 1.3, 0.0, 0.0},
+                   {{"pre_manipulation", -0.07}, {"manipulation", 0.08}, {"unplug", -0.11}, {"plug", 0.09}}};
+};
+
+struct WorldSpec {
+  std::string name = "tank";
+  std::filesystem::path source;  // the world file, for messages ("" for the built-in default)
+  RatesSpec rates;
+  PanelSpec panel;
+  VehicleSpec vehicle;
+  CurrentSpec current;
+  PerturbationSpec perturbation;
+  ArmSpec arm;
+  std::vector<CameraSpec> cameras;
+  std::vector<MarkerSpec> markers;
+  VisionSpec vision;
+  ControllerSpec controller;
+  TasksSpec tasks;
+};
+
+// The built-in world with the project's meshes and URDF under `dataDir` (the source tree).
+WorldSpec defaultWorldSpec(const std::filesystem::path& dataDir);
+
+}  // namespace panelsim::model

@@ -1,0 +1,36 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test binary per layer, mirroring src/<layer>/x.cpp with tests/<layer>/x_test.cpp. Each links
+# only its own layer, so a control or mission test never needs Bullet.
+function(panelsim_layer_tests layer)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*_test.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(test_${layer} ${sources} ${ARGN})
+  target_link_libraries(test_${layer} PRIVATE panelsim_${layer} GTest::gtest GTest::gtest_main)
+  target_include_directories(test_${layer} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(test_${layer} PRIVATE
+    PANELSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    PANELSIM_BINARY="$<TARGET_FILE:panelsim>")
+  panelsim_warnings(test_${layer})
+  gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+foreach(layer core model physics sensing control planning sim mission study)
+  panelsim_layer_tests(${layer})
+endforeach()
+
+# The CLI is tested on the built binary.
+file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
+add_executable(test_cli ${cli_sources})
+target_link_libraries(test_cli PRIVATE panelsim_core GTest::gtest GTest::gtest_main)
+target_include_directories(test_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(test_cli PRIVATE PANELSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PANELSIM_BINARY="$<TARGET_FILE:panelsim>")
+add_dependencies(test_cli panelsim)
+panelsim_warnings(test_cli)
+gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 60)
+
+# The layer rules of ../shared/DESIGN.md, checked on the #includes of every source file.
+add_test(NAME layer_rules COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layer_rules.cmake)

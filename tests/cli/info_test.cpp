@@ -1,0 +1,90 @@
+#include <gtest/gtest.h>
+
+#include "cli/run.hpp"
+
+using namespace panelsim::test;
+
+TEST(Info, DefaultWorldPrintsTheModelAndReachableWaypoints) {
+  const RunResult r = runPanelsim("info");
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* text : {"world: tank", "Slew", "Shoulder", "Elbow", "JawRotate", "JawOpening", "arm_camera", "gripper",
+                           "pre_manipulation", "manipulation", "unplug", "plug", "reach envelope"}) {
+    EXPECT_NE(r.output.find(text), std::string::npos) << text;
+  }
+  EXPECT_EQ(r.output.find("UNREACHABLE"), std::string::npos) << r.output;
+}
+
+TEST(Info, HelpAnswers) {
+  const RunResult r = runPanelsim("--help");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.output.find("info"), std::string::npos);
+  EXPECT_EQ(runPanelsim("info --help").status, 0);
+  EXPECT_EQ(runPanelsim("no-such-command").status, 2);
+}
+
+TEST(Info, AnUnreachableValveIsReported) {
+  const auto dir = scratchDir("info_unreachable");
+  const auto file = writeFile(dir / "far.yaml", "panel:\n  pose: {xyz: [2.5, 0.05, -0.9]}\n");
+  const RunResult r = runPanelsim("info " + file.string());
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("UNREACHABLE"), std::string::npos) << r.output;
+}
+
+struct BadWorld {
+  const char* name;
+  std::string yaml;
+  std::string expected;  // a part of the one-line error, after "panelsim: <file>"
+};
+
+class MalformedWorld : public ::testing::TestWithParam<BadWorld> {};
+
+TEST_P(MalformedWorld, GivesALocatedErrorAndStatus2) {
+  const BadWorld& bad = GetParam();
+  const auto dir = scratchDir("info_malformed");
+  const auto file = writeFile(dir / (std::string(bad.name) + ".yaml"), bad.yaml);
+  const RunResult r = runPanelsim("info " + file.string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  const std::string want = "panelsim: " + file.string() + bad.expected;
+  EXPECT_NE(r.output.find(want), std::string::npos) << "want: " << want << "\ngot:  " << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one line: " << r.output;
+}
+
+const std::string kRoot = PANELSIM_SOURCE_DIR;
+
+INSTANTIATE_TEST_SUITE_P(
+    Table, MalformedWorld,
+    ::testing::Values(
+        BadWorld{"broken_yaml", "panel:\n  valve: [1, 2\n", ":3: broken YAML"},
+        BadWorld{"not_a_map", "- 1\n- 2\n", ":1: the top level must be a mapping"},
+        BadWorld{"unknown_top", "name: x\npanle: {}\n", ":2: panle: unknown key (did you mean 'panel'?)"},
+        BadWorld{"unknown_nested", "panel:\n  valve:\n    frictoin: 1\n", ":3: panel.valve.frictoin: unknown key"},
+        BadWorld{"wrong_type", "panel:\n  valve:\n    mass: heavy\n", ":3: panel.valve.mass: expected a number, got 'heavy'"},
+        BadWorld{"negative_mass", "vehicle:\n  mass: -98\n", ":2: vehicle.mass: must be > 0, got -98"},
+        BadWorld{"nan", "panel:\n  valve:\n    breakaway_torque: .nan\n", ":3: panel.valve.breakaway_torque: must be a finite number"},
+        BadWorld{"inf", "vehicle:\n  dock:\n    linear_stiffness: inf\n", ":3: vehicle.dock.linear_stiffness: must be a finite number"},
+        BadWorld{"negative_size", "markers:\n  gripper:\n    size: -0.05\n", ":3: markers.gripper.size: must be > 0"},
+        BadWorld{"bad_choice", "vehicle:\n  mode: floating\n", ":2: vehicle.mode: 'floating' is not one of: fixed, docked"},
+        BadWorld{"short_vector", "panel:\n  pose: {xyz: [1, 2]}\n", ":2: panel.pose.xyz: expected a list of 3 numbers"},
+        BadWorld{"missing_mesh", "panel:\n  mesh: nowhere.obj\n", ":2: panel.mesh: no such file"},
+        BadWorld{"unsupported_mesh", "panel:\n  mesh: " + kRoot + "/worlds/tank.yaml\n", ":2: panel.mesh:"},
+        BadWorld{"missing_urdf", "arm:\n  urdf: robots/none.urdf\n", ":2: arm.urdf: no such file"},
+        BadWorld{"urdf_not_a_chain", "arm:\n  urdf: " + kRoot + "/worlds/robots/arm5e.urdf\n  tip_link: part0\n",
+                 ":2: arm.urdf:"},
+        BadWorld{"encoder_count", "arm:\n  encoders:\n    offset: [0.1, 0.2]\n", ":3: arm.encoders.offset: expected 4 numbers"},
+        BadWorld{"posture_limits", "tasks:\n  valve:\n    initial_posture: [0, 3.0, 1.4, 0, 0]\n",
+                 ":3: tasks.valve.initial_posture[1]: joint Shoulder at 3 is outside its limits"},
+        BadWorld{"unknown_waypoint", "tasks:\n  valve:\n    waypoints: {pre_manipulaton: -0.07}\n",
+                 ":3: tasks.valve.waypoints.pre_manipulaton: unknown key (did you mean 'pre_manipulation'?)"},
+        BadWorld{"marker_link", "markers:\n  gripper:\n    attached_to: part9\n", ":3: markers.gripper.attached_to: 'part9' is neither"},
+        BadWorld{"gm_without_model", "current:\n  gauss_markov:\n    speed: {mean: 0.2}\n", ":2: current.gauss_markov: is given but model"},
+        BadWorld{"table_order", "perturbation:\n  table:\n    - {t: 1, values: [0,0,0,0,0,0]}\n    - {t: 0.5, values: [0,0,0,0,0,0]}\n",
+                 ":4: perturbation.table.1.t: times must increase"},
+        BadWorld{"sinusoid_axis", "perturbation:\n  sinusoids:\n    - {axis: w, amplitude: 1}\n",
+                 ":3: perturbation.sinusoids.0.axis: 'w' is not one of"}),
+    [](const ::testing::TestParamInfo<BadWorld>& info) { return std::string(info.param.name); });
+
+TEST(Info, AMissingWorldFileIsBadInput) {
+  const RunResult r = runPanelsim("info /nonexistent/world.yaml");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("panelsim: /nonexistent/world.yaml: no such file"), std::string::npos) << r.output;
+}

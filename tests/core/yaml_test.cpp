@@ -1,0 +1,77 @@
+#include "core/yaml.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace panelsim::core;
+
+namespace {
+YamlMap parse(const std::string& text) { return YamlMap(YAML::Load(text), "test.yaml", ""); }
+
+std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(YamlMap, ReadsWhatIsThereAndKeepsDefaults) {
+  YamlMap m = parse("a: 1.5\nb: [1, 2, 3]\nflag: true\n");
+  double a = 0, missing = 7;
+  Vec3 b = Vec3::Zero();
+  bool flag = false;
+  m.read("a", a);
+  m.read("missing", missing);
+  m.read("b", b);
+  m.read("flag", flag);
+  m.finish();
+  EXPECT_EQ(a, 1.5);
+  EXPECT_EQ(missing, 7);
+  EXPECT_EQ(b, Vec3(1, 2, 3));
+  EXPECT_TRUE(flag);
+}
+
+TEST(YamlMap, UnknownKeyIsLocatedWithAHint) {
+  YamlMap m = parse("mass: 1\nfrictoin: 2\n");
+  double mass = 0, friction = 0;
+  m.read("mass", mass);
+  m.read("friction", friction);
+  EXPECT_EQ(errorOf([&] { m.finish(); }), "test.yaml:2: frictoin: unknown key (did you mean 'friction'?)");
+}
+
+TEST(YamlMap, BoundsAndNonFiniteNumbers) {
+  YamlMap m = parse("x:\n  neg: -1\n  nan: .nan\n  inf: inf\n  word: abc\n");
+  YamlMap x = m.map("x");
+  double v = 0;
+  EXPECT_EQ(errorOf([&] { x.read("neg", v, Bound::nonNegative()); }), "test.yaml:2: x.neg: must be >= 0, got -1");
+  EXPECT_EQ(errorOf([&] { x.read("nan", v); }), "test.yaml:3: x.nan: must be a finite number, got nan");
+  EXPECT_EQ(errorOf([&] { x.read("inf", v); }), "test.yaml:4: x.inf: must be a finite number, got inf");
+  EXPECT_EQ(errorOf([&] { x.read("word", v); }), "test.yaml:5: x.word: expected a number, got 'abc'");
+}
+
+TEST(YamlMap, DegreesSuffix) {
+  YamlMap m = parse("a: 90deg\n");
+  double a = 0;
+  m.read("a", a);
+  EXPECT_NEAR(a, M_PI / 2, 1e-15);
+}
+
+TEST(YamlMap, PoseAndLists) {
+  YamlMap m = parse("p: {xyz: [1, 2, 3], rpy: [0, 0, 1.5707963267948966]}\nl: [1, x]\n");
+  Pose p = Pose::Identity();
+  m.read("p", p);
+  EXPECT_LT((p.translation() - Vec3(1, 2, 3)).norm(), 1e-12);
+  std::vector<double> l;
+  EXPECT_EQ(errorOf([&] { m.read("l", l); }), "test.yaml:2: l[1]: expected a number, got 'x'");
+}
+
+TEST(YamlMap, SetByPathCreatesMapsAndIndexesLists) {
+  YAML::Node root = YAML::Load("a: {b: 1}\nlist: [1, 2]\n");
+  setByPath(root, "a.c.d", YAML::Node(5));
+  setByPath(root, "list.1", YAML::Node(9));
+  EXPECT_EQ(root["a"]["c"]["d"].as<int>(), 5);
+  EXPECT_EQ(root["list"][1].as<int>(), 9);
+  EXPECT_FALSE(errorOf([&] { setByPath(root, "list.7", YAML::Node(1)); }).empty());
+}
