@@ -38,7 +38,7 @@ panelsim_layer(control  LAYERS model)
 panelsim_layer(planning LAYERS model)
 panelsim_layer(sim      LAYERS physics sensing)
 panelsim_layer(mission  LAYERS control planning sim)
-panelsim_layer(study    LAYERS mission)
+panelsim_layer(study    LAYERS mission LIBS nlohmann_json::nlohmann_json)
 
 file(GLOB PANELSIM_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(panelsim ${PANELSIM_CLI_SOURCES})

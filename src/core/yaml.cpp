@@ -142,6 +142,21 @@ void YamlMap::read(const std::string& key, std::string& out) {
 void YamlMap::read(const std::string& key, std::vector<double>& out, Bound bound) {
   const YAML::Node n = value(key);
   if (!n) return;
+  if (n.IsMap()) {
+    // {index: value, ...} changes single elements of the default list: how a study factor such
+    // as "arm.encoders.offset.1" reaches a list the world file does not write out.
+    for (const auto& kv : n) {
+      const std::string index = kv.first.Scalar();
+      char* end = nullptr;
+      const long i = std::strtol(index.c_str(), &end, 10);
+      const std::string element = key + "[" + index + "]";
+      if (index.empty() || *end != '\0' || i < 0 || static_cast<std::size_t>(i) >= out.size()) {
+        throw InputError(location(key), keyPath(element), "not an index of this list of " + std::to_string(out.size()));
+      }
+      out[static_cast<std::size_t>(i)] = number(key, kv.second, bound);
+    }
+    return;
+  }
   if (!n.IsSequence()) throw error(key, std::string("expected a list of numbers, got ") + kindName(n));
   std::vector<double> values;
   for (std::size_t i = 0; i < n.size(); ++i) {
@@ -176,6 +191,11 @@ void YamlMap::readUniform(const std::string& key, std::vector<double>& out, std:
     double v = 0.0;
     read(key, v, bound);
     out.assign(n, v);
+    return;
+  }
+  if (node && node.IsMap()) {
+    out.resize(n);
+    read(key, out, bound);
     return;
   }
   std::vector<double> v;

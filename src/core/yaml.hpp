@@ -51,6 +51,7 @@ class YamlMap {
   void read(const std::string& key, bool& out);
   void read(const std::string& key, std::string& out);
   void read(const std::string& key, Vec3& out, Bound bound = Bound::any());
+  // A list of numbers, or a mapping {index: number} that changes elements of `out` in place.
   void read(const std::string& key, std::vector<double>& out, Bound bound = Bound::any());
   // A pose written as {xyz: [x, y, z], rpy: [roll, pitch, yaw]} (metres, radians); either part
   // may be left out and keeps its value.

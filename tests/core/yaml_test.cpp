@@ -75,3 +75,11 @@ TEST(YamlMap, SetByPathCreatesMapsAndIndexesLists) {
   EXPECT_EQ(root["list"][1].as<int>(), 9);
   EXPECT_FALSE(errorOf([&] { setByPath(root, "list.7", YAML::Node(1)); }).empty());
 }
+
+TEST(YamlMap, AMappingOfIndicesChangesElementsOfTheDefault) {
+  YamlMap m = parse("offset: {1: 0.5}\nbad: {7: 1}\n");
+  std::vector<double> offset{0, 0, 0, 0}, bad{0, 0};
+  m.read("offset", offset);
+  EXPECT_EQ(offset, (std::vector<double>{0, 0.5, 0, 0}));
+  EXPECT_EQ(errorOf([&] { m.read("bad", bad); }), "test.yaml:2: bad[7]: not an index of this list of 2");
+}

@@ -1,0 +1,49 @@
+#pragma once
+// What one trial produced: the phases the robot went through, each task's outcome as the referee
+// judged it from the truth, and the errors between where the end-effector really was and where
+// the robot believed it was. Plain data: the study layer writes it, the CLI prints it.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace panelsim::mission {
+
+struct PhaseRecord {
+  std::string task;   // "valve" or "hotstab"
+  std::string name;   // the paper's step: "reach_pre_manipulation", "turn_right", ...
+  double start = 0.0; // s of simulated time
+  double end = 0.0;
+  bool ok = true;
+  std::string reason;  // why it failed, when it did
+};
+
+// End-effector error at a waypoint: true position minus believed position (m), both base frame.
+struct WaypointError {
+  std::string task;
+  std::string waypoint;
+  double believedError = 0.0;  // |true − believed| end-effector position
+  double targetError = 0.0;    // |true − true target| (what the referee sees)
+};
+
+struct TaskOutcome {
+  std::string task;
+  bool success = false;
+  std::string failedPhase;  // empty on success
+  std::string reason;
+  double duration = 0.0;    // s of simulated time
+};
+
+struct TrialResult {
+  std::uint64_t seed = 0;
+  std::vector<TaskOutcome> tasks;
+  std::vector<PhaseRecord> phases;
+  std::vector<WaypointError> waypointErrors;
+  double simulatedTime = 0.0;  // s
+  bool success() const {
+    for (const auto& t : tasks)
+      if (!t.success) return false;
+    return !tasks.empty();
+  }
+};
+
+}  // namespace panelsim::mission

@@ -1,0 +1,74 @@
+#include "study/sampling.hpp"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "core/error.hpp"
+#include "study/study_support.hpp"
+
+using namespace panelsim;
+
+TEST(StudySpec, ReadsFactorsAndChecksThemOnTheWorld) {
+  const auto dir = test::freshDir("spec");
+  const auto file = test::writeStudy(dir,
+                                     "tasks: valve\ntrials: 12\nseed: 9\nfactors:\n"
+                                     "  arm.encoders.offset.1: {uniform: [0deg, 10deg]}\n"
+                                     "  controller.visual_kinematic_controller: {levels: [true, false]}\n"
+                                     "  current.speed: {truncated_normal: {mean: 0.3, sd: 0.2, min: 0, max: 1}}\n"
+                                     "  vision.mode: {choice: [corners, ideal]}\n");
+  const study::StudySpec s = study::loadStudy(file, test::sourceDir());
+  EXPECT_EQ(s.trials, 12);
+  ASSERT_EQ(s.tasks.size(), 1u);
+  ASSERT_EQ(s.factors.size(), 4u);
+  EXPECT_EQ(s.factors[0].distribution, study::Distribution::Uniform);
+  EXPECT_NEAR(s.factors[0].b, 10.0 * M_PI / 180.0, 1e-12);
+  EXPECT_EQ(s.factors[1].values, (std::vector<std::string>{"true", "false"}));
+  EXPECT_EQ(s.hash.size(), 16u);
+}
+
+namespace {
+std::string studyError(const std::string& body) {
+  const auto dir = test::freshDir("spec_error");
+  const auto file = test::writeStudy(dir, body);
+  try {
+    study::loadStudy(file, test::sourceDir());
+  } catch (const core::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(StudySpec, BadFactorsAreLocatedErrors) {
+  EXPECT_NE(studyError("factors:\n  panel.vlave.mass: {fixed: 1}\n").find("study.yaml:3: factors.panel.vlave.mass: with value '1'"),
+            std::string::npos)
+      << studyError("factors:\n  panel.vlave.mass: {fixed: 1}\n");
+  EXPECT_NE(studyError("factors:\n  vehicle.mass: {uniform: [-5, 10]}\n").find("must be > 0"), std::string::npos);
+  EXPECT_NE(studyError("factors:\n  vehicle.mass: {gaussian: [1, 2]}\n").find("unknown distribution"), std::string::npos);
+  EXPECT_NE(studyError("factors:\n  vision.mode: {choice: [corners, blurry]}\n").find("'blurry' is not one of"), std::string::npos);
+  EXPECT_NE(studyError("tasks: both\ntrails: 3\n").find("study.yaml:3: trails: unknown key (did you mean 'trials'?)"), std::string::npos);
+}
+
+TEST(Sampling, DependsOnTheIndexAloneAndCyclesTheGrid) {
+  const auto dir = test::freshDir("sampling");
+  const auto file = test::writeStudy(dir,
+                                     "factors:\n  vehicle.mass: {uniform: [90, 110]}\n"
+                                     "  controller.visual_kinematic_controller: {levels: [true, false]}\n"
+                                     "  vision.mode: {levels: [corners, ideal, image]}\n");
+  const study::StudySpec s = study::loadStudy(file, test::sourceDir());
+  EXPECT_EQ(study::gridSize(s), 6u);
+  std::set<std::string> cells;
+  for (std::uint64_t i = 0; i < 6; ++i) {
+    const study::Sample a = study::sampleFactors(s, i), b = study::sampleFactors(s, i);
+    EXPECT_EQ(a.values, b.values);
+    const double mass = std::stod(a.values[0]);
+    EXPECT_GE(mass, 90.0);
+    EXPECT_LT(mass, 110.0);
+    cells.insert(a.values[1] + "/" + a.values[2]);
+  }
+  EXPECT_EQ(cells.size(), 6u) << "six trials visit every cell of the grid once";
+  EXPECT_NE(study::sampleFactors(s, 0).values[0], study::sampleFactors(s, 1).values[0]);
+  EXPECT_NE(study::trialSeed(1, 0), study::trialSeed(1, 1));
+  EXPECT_NE(study::trialSeed(1, 0), study::trialSeed(2, 0));
+}
