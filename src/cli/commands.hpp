@@ -10,5 +10,7 @@ struct ExitStatus {
 };
 
 void addInfoCommand(CLI::App& app);
+void addMergeCommand(CLI::App& app);
+void addReportCommand(CLI::App& app);
 
 }  // namespace panelsim::cli

@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "panelsim 0.1.0");
   panelsim::cli::addInfoCommand(app);
+  panelsim::cli::addMergeCommand(app);
+  panelsim::cli::addReportCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -24,8 +26,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return 2;  // bad command line: the same status as any other bad input
+    // A bad command line is bad input like any other: one line, status 2.
+    std::cerr << "panelsim: " << e.what() << " (see panelsim --help)\n";
+    return 2;
   } catch (const panelsim::cli::ExitStatus& e) {
     return e.status;
   } catch (const panelsim::core::InputError& e) {
