@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/referee.hpp"
+
 namespace panelsim::mission {
 
 struct PhaseRecord {
@@ -17,13 +19,8 @@ struct PhaseRecord {
   std::string reason;  // why it failed, when it did
 };
 
-// End-effector error at a waypoint: true position minus believed position (m), both base frame.
-struct WaypointError {
-  std::string task;
-  std::string waypoint;
-  double believedError = 0.0;  // |true − believed| end-effector position
-  double targetError = 0.0;    // |true − true target| (what the referee sees)
-};
+// End-effector errors at the waypoints, as the referee measured them from the truth.
+using WaypointError = sim::WaypointError;
 
 struct TaskOutcome {
   std::string task;

@@ -319,6 +319,10 @@ void readRoot(YamlMap root, WorldSpec& w, Locations& where) {
   readTask(tasks.map("valve"), w.tasks.valve, where);
   readTask(tasks.map("hotstab"), w.tasks.hotstab, where);
   tasks.finish();
+  YamlMap referee = root.map("referee");
+  referee.read("valve_tolerance", w.referee.valveTolerance, Bound::positive());
+  referee.read("joint_limit_tolerance", w.referee.jointLimitTolerance, Bound::nonNegative());
+  referee.finish();
   root.finish();
 }
 

@@ -228,6 +228,12 @@ struct TasksSpec {
                    {{"pre_manipulation", -0.07}, {"manipulation", 0.08}, {"unplug", -0.11}, {"plug", 0.09}}};
 };
 
+// How the referee (sim) judges a trial from the truth.
+struct RefereeSpec {
+  double valveTolerance = 0.1;        // rad: "open" within this of the range, "closed" within this of 0
+  double jointLimitTolerance = 0.01;  // rad past a limit before it counts as exceeded
+};
+
 struct WorldSpec {
   std::string name = "tank";
   std::filesystem::path source;  // the world file, for messages ("" for the built-in default)
@@ -242,6 +248,7 @@ struct WorldSpec {
   VisionSpec vision;
   ControllerSpec controller;
   TasksSpec tasks;
+  RefereeSpec referee;
 };
 
 // The built-in world with the project's meshes and URDF under `dataDir` (the source tree).

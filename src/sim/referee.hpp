@@ -1,0 +1,52 @@
+#pragma once
+// The referee judges each task from the truth, which the robot never sees: the valve turned open
+// and back to closed within tolerance; the connector out of its socket and then seated; no arm
+// link touching the panel or a device outside a grasp; no joint past its limit; and, at each
+// waypoint the robot says it reached, how far the end-effector really is from where the robot
+// believes it is and from the true target.
+#include <string>
+#include <vector>
+
+#include "model/messages.hpp"
+#include "model/world.hpp"
+
+namespace panelsim::sim {
+
+// End-effector error at a waypoint the robot said it reached (m, base frame).
+struct WaypointError {
+  std::string task;
+  std::string waypoint;
+  double believedError = 0.0;  // |true − believed| end-effector position
+  double targetError = 0.0;    // |true end-effector − true target|
+};
+
+struct Verdict {
+  bool success = false;
+  std::string reason;  // why not, when not
+};
+
+class Referee {
+ public:
+  explicit Referee(std::shared_ptr<const model::World> world);
+
+  void beginTask(model::Task task);
+  // Every control tick.
+  void observe(const model::TrueState& truth);
+  // The robot reports a waypoint; `believed` is its end-effector position in its base frame.
+  void waypoint(model::Task task, const std::string& name, const core::Vec3& believed, const model::TrueState& truth);
+  Verdict endTask(model::Task task, const model::TrueState& truth);
+
+  const std::vector<WaypointError>& waypointErrors() const { return errors_; }
+
+ private:
+  std::shared_ptr<const model::World> world_;
+  double maxValveAngle_ = 0.0;
+  bool connectorWasOut_ = false;
+  std::string violation_;  // the first contact, limit or fault seen in this task
+  std::vector<WaypointError> errors_;
+};
+
+// The true end-effector position in the true arm base frame.
+core::Vec3 trueEndEffector(const model::World& world, const model::TrueState& truth);
+
+}  // namespace panelsim::sim
