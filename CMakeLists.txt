@@ -24,6 +24,13 @@ find_package(assimp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+# Bullet in double precision (../shared/FACTS.md: in single precision the connector escaped its
+# socket). Debian's float64 config names relative paths and plain library names.
+find_package(Bullet REQUIRED CONFIG CONFIGS BulletConfig-float64.cmake)
+add_library(panelsim_bullet INTERFACE)
+target_include_directories(panelsim_bullet SYSTEM INTERFACE ${BULLET_ROOT_DIR}/${BULLET_INCLUDE_DIR})
+target_compile_definitions(panelsim_bullet INTERFACE BT_USE_DOUBLE_PRECISION)
+target_link_libraries(panelsim_bullet INTERFACE BulletDynamics-float64 BulletCollision-float64 LinearMath-float64)
 
 include(cmake/Layers.cmake)
 
@@ -32,7 +39,7 @@ include(cmake/Layers.cmake)
 panelsim_layer(core     LIBS Eigen3::Eigen yaml-cpp)
 panelsim_layer(model    LAYERS core LIBS ${urdfdom_LIBRARIES} assimp::assimp)
 target_include_directories(panelsim_model SYSTEM PUBLIC ${urdfdom_INCLUDE_DIRS})
-panelsim_layer(physics  LAYERS model)
+panelsim_layer(physics  LAYERS model LIBS panelsim_bullet)
 panelsim_layer(sensing  LAYERS model)
 panelsim_layer(control  LAYERS model)
 panelsim_layer(planning LAYERS model)

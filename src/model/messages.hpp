@@ -37,6 +37,7 @@ struct TrueState {
   GraspTarget grasp = GraspTarget::None;
   bool armPanelContact = false;                      // any arm link touching the panel or a device outside a grasp
   std::string contactDescription;                    // e.g. "part3–panel", when armPanelContact
+  std::string fault;                                 // numerical failure (a NaN, divergence); empty when sound
 };
 
 // One marker seen in one camera frame.

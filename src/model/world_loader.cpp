@@ -42,6 +42,18 @@ void readMesh(YamlMap& m, const std::string& key, MeshRef& ref, Locations& where
   r.finish();
 }
 
+// A box in an object frame, written {min: [x, y, z], max: [x, y, z]}.
+void readBox(YamlMap& parent, const std::string& key, Eigen::AlignedBox3d& box) {
+  if (!parent.has(key)) return;
+  YamlMap m = parent.map(key);
+  core::Vec3 lo = box.min(), hi = box.max();
+  m.read("min", lo);
+  m.read("max", hi);
+  m.finish();
+  if ((lo.array() >= hi.array()).any()) throw m.error("max", "must exceed min on every axis");
+  box = Eigen::AlignedBox3d(lo, hi);
+}
+
 void readValve(YamlMap m, ValveSpec& v, Locations& where) {
   m.read("pose", v.pMo);
   readMesh(m, "mesh", v.mesh, where);
@@ -50,6 +62,7 @@ void readValve(YamlMap m, ValveSpec& v, Locations& where) {
   m.read("viscous_friction", v.viscousFriction, Bound::nonNegative());
   m.read("range", v.range, Bound{0.0, 2.0 * M_PI, true});
   m.read("initial_angle", v.initialAngle, Bound::range(0.0, 2.0 * M_PI));
+  readBox(m, "grasp_zone", v.graspZone);
   m.finish();
   if (v.initialAngle > v.range) throw m.error("initial_angle", "must be within range (" + core::formatNumber(v.range) + ")");
 }
@@ -63,6 +76,7 @@ void readHotStab(YamlMap m, HotStabSpec& h, Locations& where) {
   m.read("insertion_friction", h.insertionFriction, Bound::nonNegative());
   m.read("detent_force", h.detentForce, Bound::nonNegative());
   m.read("detent_travel", h.detentTravel, Bound::positive());
+  readBox(m, "grasp_zone", h.graspZone);
   m.finish();
   if (h.detentTravel >= h.insertionLength) throw m.error("detent_travel", "must be shorter than insertion_length");
 }
@@ -199,6 +213,8 @@ void readArm(YamlMap m, ArmSpec& a, Locations& where) {
   m.read("torque_limit", a.torqueLimit, Bound::positive());
   m.read("torque_constant", a.torqueConstant, Bound::positive());
   m.read("jaw_torque_limit", a.jawTorqueLimit, Bound::positive());
+  where[m.keyPath("jaw_open")] = m.location("jaw_open");
+  m.read("jaw_open", a.jawOpenAngle, Bound::positive());
   YamlMap e = m.map("encoders");
   for (const char* key : {"offset", "drift"}) {
     where[e.keyPath(key)] = e.location(key);
@@ -299,6 +315,22 @@ void readTask(YamlMap m, TaskSpec& t, Locations& where) {
   m.finish();
 }
 
+void readPhysics(YamlMap m, PhysicsSpec& p) {
+  m.read("solver_iterations", p.solverIterations, Bound::range(1, 1000));
+  m.read("collision_margin", p.collisionMargin, Bound{0.0, 0.05, true});
+  m.read("contact_friction", p.contactFriction, Bound::nonNegative());
+  m.read("gravity", p.gravity, Bound::nonNegative());
+  m.read("arm_buoyancy", p.armBuoyancy, Bound::range(0.0, 1.0));
+  m.read("link_drag_coefficient", p.linkDragCoefficient, Bound::nonNegative());
+  m.read("gripper_gain", p.gripperGain, Bound::positive());
+  m.read("grasp_min_torque", p.graspMinTorque, Bound::nonNegative());
+  m.read("grasp_max_force", p.graspMaxForce, Bound::positive());
+  m.read("grasp_release", p.graspRelease, Bound::positive());
+  m.read("capture_radius", p.captureRadius, Bound::positive());
+  m.read("capture_angle", p.captureAngle, Bound{0.0, M_PI / 2, true});
+  m.finish();
+}
+
 void readRoot(YamlMap root, WorldSpec& w, Locations& where) {
   root.read("name", w.name);
   YamlMap rates = root.map("rates");
@@ -309,7 +341,12 @@ void readRoot(YamlMap root, WorldSpec& w, Locations& where) {
   readPanel(root.map("panel"), w.panel, where);
   readVehicle(root.map("vehicle"), w.vehicle, where);
   readCurrentSection(root.map("current"), w.current);
-  readPerturbation(root.map("perturbation"), w.perturbation);
+  YamlMap perturbation = root.map("perturbation");
+  readPerturbation(perturbation, w.perturbation);
+  if (w.perturbation.kind == PerturbationKind::Wrench && w.perturbation.active() && w.vehicle.mode == BaseMode::Fixed) {
+    throw perturbation.error(w.perturbation.sinusoids.empty() ? "table" : "sinusoids",
+                             "a wrench cannot move a fixed vehicle: set vehicle.mode: docked, or perturbation.kind: displacement");
+  }
   readArm(root.map("arm"), w.arm, where);
   readNamed(root.map("cameras"), w.cameras, [](YamlMap m, CameraSpec& c) { readCamera(std::move(m), c); });
   readNamed(root.map("markers"), w.markers, [&](YamlMap m, MarkerSpec& k) { readMarker(std::move(m), k, where); });
@@ -319,6 +356,7 @@ void readRoot(YamlMap root, WorldSpec& w, Locations& where) {
   readTask(tasks.map("valve"), w.tasks.valve, where);
   readTask(tasks.map("hotstab"), w.tasks.hotstab, where);
   tasks.finish();
+  readPhysics(root.map("physics"), w.physics);
   root.finish();
 }
 
@@ -364,6 +402,10 @@ void checkAgainstArm(const WorldSpec& w, const ArmModel& arm, const Locations& w
                                    core::formatNumber(j.lower) + ", " + core::formatNumber(j.upper) + "]");
       }
     }
+  }
+  if (arm.gripperJoint >= 0 && w.arm.jawOpenAngle > arm.joints[arm.gripperJoint].upper) {
+    throw core::InputError(at("arm.jaw_open"), "arm.jaw_open",
+                           "must not exceed the gripper joint's upper limit (" + core::formatNumber(arm.joints[arm.gripperJoint].upper) + ")");
   }
   for (const auto& marker : w.markers) {
     if (marker.attachedTo != "panel" && arm.linkIndex(marker.attachedTo) < 0) {

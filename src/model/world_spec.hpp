@@ -28,6 +28,8 @@ struct ValveSpec {
   double viscousFriction = 0.3;    // N·m·s/rad once turning
   double range = 1.5707963267948966;  // rad from closed (0) to open, at the end stops
   double initialAngle = 0.0;       // rad; 0 is closed
+  // Where the jaws must touch the valve to hold it (object frame): the T-bar.
+  Eigen::AlignedBox3d graspZone{core::Vec3(-0.045, -0.012, -0.005), core::Vec3(0.045, 0.012, 0.02)};
 };
 
 // The hot-stab connector in its socket: prismatic along the object z axis.
@@ -42,6 +44,8 @@ struct HotStabSpec {
   double insertionFriction = 4.0; // N of Coulomb friction along the axis while inserted
   double detentForce = 25.0;      // N to pull it out of, or push it past, the seated detent
   double detentTravel = 0.01;     // m over which the detent acts, before the seat
+  // Where the jaws must touch the connector to hold it (object frame, seated): the handle.
+  Eigen::AlignedBox3d graspZone{core::Vec3(-0.02, -0.02, -0.005), core::Vec3(0.02, 0.02, 0.092)};
 };
 
 struct PanelSpec {
@@ -151,6 +155,8 @@ struct ArmSpec {
   std::vector<double> torqueLimit{60.0, 120.0, 80.0, 15.0};  // N·m per arm joint (estimates)
   std::vector<double> torqueConstant{10.0, 10.0, 10.0, 1.0}; // N·m/A: current = torque / constant
   double jawTorqueLimit = 10.0;                              // N·m
+  // Jaw opening (rad) at gripper command 1; command 0 is 0 (jaws together). 45°: the driver's limit.
+  double jawOpenAngle = 0.7853981633974483;
   EncoderSpec encoders;
 };
 
@@ -228,6 +234,25 @@ struct TasksSpec {
                    {{"pre_manipulation", -0.07}, {"manipulation", 0.08}, {"unplug", -0.11}, {"plug", 0.09}}};
 };
 
+// Parameters of the physics engine and of the physical models that the sections above do not
+// name (src/physics uses them; worlds/README.md documents them).
+struct PhysicsSpec {
+  int solverIterations = 10;      // of Bullet's multibody constraint solver
+  double collisionMargin = 0.001; // m; Bullet's default 4 cm would swallow a 14 mm handle
+  double contactFriction = 0.6;   // Coulomb coefficient of every contact (metal on metal, wet)
+  double gravity = 9.81;          // m/s²
+  // Fraction of each arm link's weight that its buoyancy cancels (the ARM5E is nearly neutral in
+  // water); the rest pulls down at the link's centre of mass. The vehicle is trimmed neutral.
+  double armBuoyancy = 0.9;
+  double linkDragCoefficient = 1.0;  // current drag on arm links and devices (bounding-box areas)
+  double gripperGain = 10.0;         // 1/s: jaw velocity = gain × (target − opening), capped
+  double graspMinTorque = 0.3;       // N·m the jaw motor must press closed with to hold an object
+  double graspMaxForce = 300.0;      // N (and N·m): beyond this a held object slips in the jaws
+  double graspRelease = 0.03;        // rad the jaws must open beyond their grip to let go
+  double captureRadius = 0.005;      // m: how far off the socket axis the probe tip may enter
+  double captureAngle = 0.08726646259971647;  // rad (5°): how far off the axis it may be tilted
+};
+
 struct WorldSpec {
   std::string name = "tank";
   std::filesystem::path source;  // the world file, for messages ("" for the built-in default)
@@ -242,6 +267,7 @@ struct WorldSpec {
   VisionSpec vision;
   ControllerSpec controller;
   TasksSpec tasks;
+  PhysicsSpec physics;
 };
 
 // The built-in world with the project's meshes and URDF under `dataDir` (the source tree).

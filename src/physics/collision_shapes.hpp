@@ -1,0 +1,62 @@
+#pragma once
+// Collision shapes and mass properties from the project's triangle meshes.
+//
+// Shapes: each connected component of a mesh (the generator writes every box and cylinder as its
+// own closed piece) becomes one convex hull of its vertices; a body's pieces are gathered in a
+// compound. So a shape is a union of convex pieces, which is exact for the project's meshes except
+// the socket's tube, whose hull is a solid cylinder (the connector never touches its inside: in the
+// socket it runs on its prismatic joint, see hotstab.hpp). Every hull has the world's small
+// collision margin (Bullet's 4 cm default would swallow the 14 mm valve bar); the margin inflates
+// the hulls by that much.
+#include <memory>
+#include <vector>
+
+#include <BulletCollision/CollisionShapes/btCompoundShape.h>
+
+#include "core/frames.hpp"
+#include "model/mesh.hpp"
+
+namespace panelsim::physics {
+
+// Owns the shapes a world creates (Bullet's bodies hold raw pointers to them).
+class ShapeStore {
+ public:
+  template <class Shape>
+  Shape* add(std::unique_ptr<Shape> shape) {
+    Shape* raw = shape.get();
+    shapes_.push_back(std::move(shape));
+    return raw;
+  }
+
+ private:
+  std::vector<std::unique_ptr<btCollisionShape>> shapes_;
+};
+
+// The connected components of a mesh (triangles sharing vertices), as lists of vertex indices.
+std::vector<std::vector<int>> meshComponents(const model::TriangleMesh& mesh);
+
+// Adds one convex hull per component of `mesh` (vertices in frame m) to `compound` (frame c),
+// placed by cMm.
+void addMeshHulls(const model::TriangleMesh& mesh, const core::Pose& cMm, double margin, btCompoundShape& compound,
+                  ShapeStore& store);
+
+// Mass properties of a closed mesh of uniform density.
+struct MassProperties {
+  double mass = 0.0;
+  core::Vec3 com = core::Vec3::Zero();        // mesh frame
+  core::Mat3 inertia = core::Mat3::Zero();    // about the com, mesh frame axes
+};
+MassProperties meshMassProperties(const model::TriangleMesh& mesh, double mass);
+
+// Both inertias expressed about their common centre of mass, in the same frame.
+MassProperties combine(const MassProperties& a, const MassProperties& b);
+
+// The principal frame of an inertia: a pose at the com (in the frame the properties are written
+// in) whose axes diagonalise the inertia, and the diagonal. Bullet wants bodies in that frame.
+struct PrincipalInertia {
+  core::Pose frame = core::Pose::Identity();
+  core::Vec3 diagonal = core::Vec3::Zero();
+};
+PrincipalInertia principalInertia(const MassProperties& p);
+
+}  // namespace panelsim::physics

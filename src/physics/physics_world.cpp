@@ -1,0 +1,285 @@
+#include "physics/physics_world.hpp"
+
+#include <btBulletCollisionCommon.h>
+
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <cmath>
+#include <stdexcept>
+#include <unordered_map>
+
+#include "core/error.hpp"
+#include "physics/bullet_convert.hpp"
+#include "physics/current.hpp"
+#include "physics/grasp.hpp"
+#include "physics/hotstab.hpp"
+#include "physics/perturbation.hpp"
+#include "physics/valve.hpp"
+#include "physics/vehicle_arm.hpp"
+
+namespace panelsim::physics {
+
+namespace {
+
+// What each collision object is, in its user index (the connector's user pointer is its HotStab).
+enum Tag : int { kTagVehicle = 1, kTagArm, kTagJaw, kTagPanel, kTagValve, kTagConnector, kTagSocket };
+
+// Drops the connector's contacts with the socket and the panel while it runs on its joint in the
+// socket (the joint stands for the bore); every other pair goes to Bullet's own near phase.
+void nearCallback(btBroadphasePair& pair, btCollisionDispatcher& dispatcher, const btDispatcherInfo& info) {
+  const auto* a = static_cast<const btCollisionObject*>(pair.m_pProxy0->m_clientObject);
+  const auto* b = static_cast<const btCollisionObject*>(pair.m_pProxy1->m_clientObject);
+  const btCollisionObject* connector = a->getUserIndex() == kTagConnector ? a : b->getUserIndex() == kTagConnector ? b : nullptr;
+  if (connector) {
+    const int other = (connector == a ? b : a)->getUserIndex();
+    if ((other == kTagSocket || other == kTagPanel) && static_cast<const HotStab*>(connector->getUserPointer())->engaged()) {
+      if (pair.m_algorithm) {
+        btManifoldArray manifolds;
+        pair.m_algorithm->getAllContactManifolds(manifolds);
+        for (int i = 0; i < manifolds.size(); ++i) manifolds[i]->clearManifold();
+      }
+      return;
+    }
+  }
+  btCollisionDispatcher::defaultNearCallback(pair, dispatcher, info);
+}
+
+bool finite(const core::Pose& M) { return M.matrix().allFinite(); }
+
+}  // namespace
+
+struct PhysicsWorld::Scene {
+  explicit Scene(const model::World& world, std::uint64_t seed)
+      : dispatcher(&configuration),
+        dynamics(&dispatcher, &broadphase, &solver, &configuration),
+        current(world.spec.current, seed) {
+    const model::PhysicsSpec& physics = world.spec.physics;
+    dispatcher.setNearCallback(nearCallback);
+    dynamics.setGravity(btVector3(0, 0, 0));  // net weights (weight minus buoyancy) are applied per body
+    dynamics.getSolverInfo().m_numIterations = physics.solverIterations;
+    dt = 1.0 / world.spec.rates.physicsHz;
+
+    auto panelShape = std::make_unique<btCompoundShape>();
+    addMeshHulls(world.panelMesh, core::Pose::Identity(), physics.collisionMargin, *panelShape, shapes);
+    panel.setCollisionShape(shapes.add(std::move(panelShape)));
+    panel.setWorldTransform(toBt(world.spec.panel.wMp));
+    panel.setFriction(std::sqrt(physics.contactFriction));
+    dynamics.addCollisionObject(&panel, kPanelGroup, kVehicleGroup | kArmGroup | kConnectorGroup);
+
+    arm = std::make_unique<VehicleArm>(world, dynamics, shapes, dt);
+    valve = std::make_unique<Valve>(world.spec.panel.valve, world.spec.panel.wMp, world.valveMesh, physics, dynamics, shapes);
+    hotstab = std::make_unique<HotStab>(world.spec.panel.hotstab, world.spec.panel.wMp, world.connectorMesh, world.socketMesh,
+                                        physics, dynamics, shapes);
+    grasp = std::make_unique<Grasp>(*arm, dynamics, physics, dt);
+    grasp->addObject(model::GraspTarget::Valve, valve->device(), world.spec.panel.valve.graspZone);
+    grasp->addObject(model::GraspTarget::HotStab, hotstab->device(), world.spec.panel.hotstab.graspZone);
+
+    // Names and tags of every collision object, for ray exclusions and contact reports.
+    const model::ArmModel& model = world.arm;
+    const auto tagArmBody = [&](int body, int tag, const std::string& name) {
+      auto* object = const_cast<btCollisionObject*>(arm->collider(body));
+      if (!object) return;
+      object->setUserIndex(tag);
+      names[object] = name;
+    };
+    tagArmBody(-1, kTagVehicle, "vehicle");
+    for (std::size_t l = 0; l < model.links.size(); ++l) {
+      const int body = arm->bodyOf(static_cast<int>(l));
+      const btCollisionObject* object = arm->collider(body);
+      if (object) linkObjects[model.links[l].name] = object;
+      if (body >= 0 && model.links[l].parentJoint >= 0 && model.joints[model.links[l].parentJoint].type != model::JointType::Fixed) {
+        const bool isJaw = body == arm->jawBody(0) || body == arm->jawBody(1);
+        tagArmBody(body, isJaw ? kTagJaw : kTagArm, model.links[l].name);
+      }
+    }
+    linkObjects["vehicle"] = arm->collider(-1);
+    panel.setUserIndex(kTagPanel);
+    names[&panel] = "panel";
+    linkObjects["panel"] = &panel;
+    valve->device().body().setUserIndex(kTagValve);
+    names[&valve->device().body()] = "valve";
+    linkObjects["valve"] = &valve->device().body();
+    hotstab->device().body().setUserIndex(kTagConnector);
+    hotstab->device().body().setUserPointer(hotstab.get());
+    names[&hotstab->device().body()] = "hotstab";
+    linkObjects["hotstab"] = &hotstab->device().body();
+    hotstab->socket().setUserIndex(kTagSocket);
+    names[&hotstab->socket()] = "socket";
+    linkObjects["socket"] = &hotstab->socket();
+  }
+
+  ~Scene() { dynamics.removeCollisionObject(&panel); }
+
+  btDefaultCollisionConfiguration configuration;
+  btCollisionDispatcher dispatcher;
+  btDbvtBroadphase broadphase;
+  btMultiBodyConstraintSolver solver;
+  btMultiBodyDynamicsWorld dynamics;
+  ShapeStore shapes;
+  btCollisionObject panel;
+  std::unique_ptr<VehicleArm> arm;
+  std::unique_ptr<Valve> valve;
+  std::unique_ptr<HotStab> hotstab;
+  std::unique_ptr<Grasp> grasp;
+  Current current;
+  double dt = 1e-3;
+  std::unordered_map<const btCollisionObject*, std::string> names;
+  std::unordered_map<std::string, const btCollisionObject*> linkObjects;  // ray exclusions by name
+
+  long steps = 0;
+  double valveTorque = 0.0;
+  core::Vec3 connectorForce = core::Vec3::Zero();
+  double trimForce = 0.0;                          // N up: the docked vehicle's buoyancy for the arm
+  core::Vec3 trimPoint = core::Vec3::Zero();       // where it acts, vehicle frame
+};
+
+PhysicsWorld::PhysicsWorld(std::shared_ptr<const model::World> world, std::uint64_t trialSeed)
+    : world_(std::move(world)), scene_(std::make_unique<Scene>(*world_, trialSeed)) {
+  placeArm(model::JointVector::Zero(world_->arm.dof()), 0.0);
+}
+
+PhysicsWorld::~PhysicsWorld() = default;
+
+double PhysicsWorld::timeStep() const { return scene_->dt; }
+
+void PhysicsWorld::placeArm(const model::JointVector& q, double jaw) {
+  if (scene_->steps > 0) throw std::logic_error("PhysicsWorld::placeArm: the arm can be placed only before the first step");
+  if (q.size() != world_->arm.dof()) throw std::invalid_argument("PhysicsWorld::placeArm: wrong number of joint values");
+  scene_->arm->place(world_->spec.vehicle.wMa, q, jaw);
+  scene_->arm->setTargets(model::JointVector::Zero(q.size()), jaw);
+  scene_->trimForce = scene_->arm->armNetWeight();
+  scene_->trimPoint = scene_->arm->armNetWeightCentre();
+  publish();
+}
+
+void PhysicsWorld::setCommands(const model::Commands& commands) {
+  if (commands.jointVelocity.size() != world_->arm.dof()) {
+    throw std::invalid_argument("PhysicsWorld::setCommands: wrong number of joint velocities");
+  }
+  scene_->arm->setTargets(commands.jointVelocity, std::clamp(commands.gripper, 0.0, 1.0) * world_->spec.arm.jawOpenAngle);
+}
+
+void PhysicsWorld::setValveTorque(double torque) { scene_->valveTorque = torque; }
+void PhysicsWorld::setConnectorForce(const core::Vec3& force) { scene_->connectorForce = force; }
+void PhysicsWorld::setMotorsEnabled(bool enabled) { scene_->arm->setMotorsEnabled(enabled); }
+double PhysicsWorld::mechanicalEnergy() const { return scene_->arm->mechanicalEnergy(); }
+
+void PhysicsWorld::step(int steps) {
+  for (int i = 0; i < steps && state_.fault.empty(); ++i) stepOnce();
+  publish();
+}
+
+void PhysicsWorld::stepOnce() {
+  Scene& s = *scene_;
+  const model::WorldSpec& spec = world_->spec;
+  const double t = static_cast<double>(s.steps) * s.dt;
+  const core::Vec3 water = s.current.velocity();
+  const double density = spec.current.waterDensity;
+
+  const bool perturbed = spec.perturbation.active();
+  const Vector6 perturbation = perturbed ? perturbationAt(spec.perturbation, t) : Vector6::Zero();
+  const bool displaced = perturbed && spec.perturbation.kind == model::PerturbationKind::Displacement;
+  const core::Pose anchor = displaced ? core::Pose(spec.vehicle.wMa * displacementPose(perturbation)) : spec.vehicle.wMa;
+  Wrench base;
+  if (s.arm->fixedBase()) {
+    if (displaced) s.arm->moveFixedBase(anchor);
+  } else {
+    const core::Pose wMa = s.arm->wMa();
+    const core::Vec3 v = s.arm->vehicleVelocity(), omega = s.arm->vehicleAngularVelocity();
+    base += vehicleHydrodynamics(spec.vehicle, density, wMa, v, omega, water);
+    base += dockWrench(spec.vehicle.dock, wMa, anchor, v, omega);
+    if (perturbed && spec.perturbation.kind == model::PerturbationKind::Wrench) {
+      base += Wrench{wMa.linear() * perturbation.head<3>(), wMa.linear() * perturbation.tail<3>()};
+    }
+    const core::Vec3 trim(0.0, 0.0, s.trimForce);
+    base += Wrench{trim, (wMa.linear() * s.trimPoint).cross(trim)};
+  }
+  s.arm->applyLoads(water, base);
+  s.valve->beforeStep(s.dt, water, density, s.valveTorque);
+  s.hotstab->beforeStep(water, density, s.connectorForce);
+
+  s.dynamics.stepSimulation(s.dt, 0, s.dt);
+
+  s.arm->update();
+  s.hotstab->afterStep();
+  s.grasp->update();
+  ++s.steps;
+  s.current.step(s.dt);
+  // A fault ends the trial's motion; publish() says what it was.
+  if (!std::isfinite(s.arm->q().sum() + s.arm->qdot().sum() + s.valve->angle() + s.hotstab->position()) || !finite(s.arm->wMa())) {
+    state_.fault = "physics diverged: a joint, valve or connector value is not finite at t = " + core::formatNumber(t + s.dt) + " s";
+  } else if (s.arm->qdot().cwiseAbs().maxCoeff() > 100.0) {
+    state_.fault = "physics diverged: a joint speed exceeds 100 rad/s at t = " + core::formatNumber(t + s.dt) + " s";
+  }
+}
+
+void PhysicsWorld::publish() {
+  Scene& s = *scene_;
+  const model::WorldSpec& spec = world_->spec;
+  model::TrueState& out = state_;
+  out.time = static_cast<double>(s.steps) * s.dt;
+  out.wMa = s.arm->wMa();
+  out.vehicleTwist << s.arm->vehicleVelocity(), s.arm->vehicleAngularVelocity();
+  out.baseDisplacement = out.wMa.translation() - spec.vehicle.wMa.translation();
+  out.currentVelocity = s.current.velocity();
+  out.q = s.arm->q();
+  out.qdot = s.arm->qdot();
+  out.torque = s.arm->torque();
+  out.jaw = s.arm->jaw();
+  out.jawVelocity = s.arm->jawVelocity();
+  out.jawTorque = s.arm->jawTorque();
+  out.wMl.resize(world_->arm.links.size());
+  for (std::size_t l = 0; l < out.wMl.size(); ++l) out.wMl[l] = s.arm->wMl(static_cast<int>(l));
+  out.wMp = spec.panel.wMp;
+  out.valveAngle = s.valve->angle();
+  out.valveVelocity = s.valve->velocity();
+  out.wMh = s.hotstab->wMh();
+  out.connectorDepth = s.hotstab->depth();
+  out.connectorSeated = s.hotstab->seated();
+  out.grasp = s.grasp->held();
+
+  // Arm contacts that are not manipulation: any arm link on the panel or socket, and any link
+  // but the jaws on a device.
+  out.armPanelContact = false;
+  out.contactDescription.clear();
+  btDispatcher* dispatcher = s.dynamics.getDispatcher();
+  for (int m = 0; m < dispatcher->getNumManifolds() && !out.armPanelContact; ++m) {
+    const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
+    const btCollisionObject* a = manifold->getBody0();
+    const btCollisionObject* b = manifold->getBody1();
+    if (b->getUserIndex() == kTagArm || b->getUserIndex() == kTagJaw) std::swap(a, b);
+    const int link = a->getUserIndex(), other = b->getUserIndex();
+    if (link != kTagArm && link != kTagJaw) continue;
+    const bool structure = other == kTagPanel || other == kTagSocket;
+    const bool device = other == kTagValve || other == kTagConnector;
+    if (!structure && !(device && link == kTagArm)) continue;
+    for (int p = 0; p < manifold->getNumContacts(); ++p) {
+      if (manifold->getContactPoint(p).getDistance() <= 0.0) {
+        out.armPanelContact = true;
+        out.contactDescription = s.names[a] + "–" + s.names[b];
+        break;
+      }
+    }
+  }
+}
+
+bool PhysicsWorld::rayBlocked(const core::Vec3& wFrom, const core::Vec3& wTo, const std::vector<std::string>& ignore) const {
+  struct Ray : btCollisionWorld::ClosestRayResultCallback {
+    using ClosestRayResultCallback::ClosestRayResultCallback;
+    std::vector<const btCollisionObject*> ignored;
+    bool needsCollision(btBroadphaseProxy* proxy) const override {
+      const auto* object = static_cast<const btCollisionObject*>(proxy->m_clientObject);
+      return std::find(ignored.begin(), ignored.end(), object) == ignored.end() && ClosestRayResultCallback::needsCollision(proxy);
+    }
+  };
+  Ray ray(toBt(wFrom), toBt(wTo));
+  for (const std::string& name : ignore) {
+    const auto it = scene_->linkObjects.find(name);
+    if (it == scene_->linkObjects.end()) throw std::invalid_argument("PhysicsWorld::rayBlocked: no body named '" + name + "'");
+    ray.ignored.push_back(it->second);
+  }
+  scene_->dynamics.rayTest(ray.m_rayFromWorld, ray.m_rayToWorld, ray);
+  const double length = (wTo - wFrom).norm();
+  return ray.hasHit() && ray.m_closestHitFraction * length < length - 0.002;
+}
+
+}  // namespace panelsim::physics

@@ -1,0 +1,112 @@
+#pragma once
+// The vehicle and the arm as one Bullet btMultiBody: the base is the vehicle (fixed in the tank,
+// or floating on its dock), the links are the arm's moving URDF links. Built from the constant
+// ArmModel (masses, inertias, joint origins, axes and limits of the URDF):
+//   - a URDF link on a fixed joint is merged into the body it hangs from (its mass, inertia and
+//     shapes); links fixed to the vehicle belong to the base (their mass is the vehicle's);
+//   - each arm joint is driven by a velocity motor whose impulse is bounded by arm.torque_limit,
+//     and held within its URDF limits by a limit constraint; the jaw opening likewise, with
+//     arm.jaw_torque_limit; a mimic joint follows its source through a gear constraint;
+//   - the motor torque of each joint is what the joint's current sensor measures.
+// Base mass = vehicle mass + added mass (isotropic, linear axes); its inertia the vehicle's.
+#include <memory>
+#include <vector>
+
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyGearConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+
+#include "model/world.hpp"
+#include "physics/collision_shapes.hpp"
+#include "physics/hydrodynamics.hpp"
+
+namespace panelsim::physics {
+
+// Collision filtering: which groups of bodies may touch (arm self-contacts and arm–vehicle
+// contacts are planning's concern, FCL; the physics models arm–panel and jaw–device contacts).
+enum CollisionGroup : int {
+  kVehicleGroup = 1 << 6,
+  kArmGroup = 1 << 7,
+  kPanelGroup = 1 << 8,
+  kValveGroup = 1 << 9,
+  kConnectorGroup = 1 << 10,
+  kSocketGroup = 1 << 11,
+};
+
+class VehicleArm {
+ public:
+  VehicleArm(const model::World& world, btMultiBodyDynamicsWorld& dynamics, ShapeStore& shapes, double dt);
+  ~VehicleArm();
+  VehicleArm(const VehicleArm&) = delete;
+  VehicleArm& operator=(const VehicleArm&) = delete;
+
+  // Teleports the vehicle to wMa and the arm to (q, jaw), at rest. For initialisation only.
+  void place(const core::Pose& wMa, const model::JointVector& q, double jaw);
+  // A fixed base moved kinematically (displacement perturbation of a fixed vehicle).
+  void moveFixedBase(const core::Pose& wMa);
+
+  // Motor targets for the next step: arm joint velocities (capped at each joint's URDF velocity
+  // limit) and the jaw opening the gripper servoes to. `enabled` false makes every motor limp.
+  void setTargets(const model::JointVector& qdot, double jawTarget);
+  void setMotorsEnabled(bool enabled);
+  // Before each step: the jaw servo, net weights of the links, current drag on them, and
+  // `baseLoad` (at the vehicle origin) on a floating base.
+  void applyLoads(const core::Vec3& water, const Wrench& baseLoad);
+  // After each step: link poses and velocities.
+  void update();
+
+  // The state after the last update.
+  core::Pose wMa() const;
+  core::Vec3 vehicleVelocity() const;  // at the vehicle origin, world
+  core::Vec3 vehicleAngularVelocity() const;
+  model::JointVector q() const, qdot() const, torque() const;
+  double jaw() const, jawVelocity() const, jawTorque() const;
+  core::Pose wMl(int urdfLink) const;  // every URDF link
+  // Net weight of the arm (N, pulling down) and where it acts in the vehicle frame, at the
+  // current posture: what the vehicle's trim must carry.
+  double armNetWeight() const;
+  core::Vec3 armNetWeightCentre() const;
+  double mechanicalEnergy() const;  // kinetic energy of base and links + potential of net weights
+
+  btMultiBody* multiBody() { return body_.get(); }
+  // The multibody link of a URDF link's body (−1: the base), and the body frame M link frame.
+  int bodyOf(int urdfLink) const { return bodyOfLink_[urdfLink]; }
+  const core::Pose& bodyMlink(int urdfLink) const { return bodyMlink_[urdfLink]; }
+  int palmBody() const;  // the body carrying the jaws' hinges
+  int jawBody(int which) const { return jawBodies_[which]; }  // the gripper link, then its mimic
+  const btCollisionObject* collider(int body) const;
+  bool fixedBase() const { return body_->hasFixedBase(); }
+
+ private:
+  core::Pose bodyPose(int body) const;  // world pose of a body's Bullet frame (its com frame)
+
+  const model::World& world_;
+  btMultiBodyDynamicsWorld& dynamics_;
+  double dt_;
+  std::unique_ptr<btMultiBody> body_;
+  std::unique_ptr<btMultiBodyLinkCollider> baseCollider_;
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders_;  // per multibody link (may be null)
+  std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints_;  // owned: motors, limits, gears
+  std::vector<btMultiBodyJointMotor*> armMotors_;
+  btMultiBodyJointMotor* jawMotor_ = nullptr;
+  std::vector<int> armBodies_;      // multibody link of each arm joint
+  std::vector<int> jawBodies_;      // the gripper joint's link, then its mimics
+  std::vector<int> bodyOfLink_;     // per URDF link
+  std::vector<core::Pose> bodyMlink_;
+  std::vector<double> linkMass_;              // per multibody link
+  std::vector<core::Vec3> dragHalfExtents_;   // bounding box of its shapes, body frame
+  std::vector<core::Vec3> dragCentre_;
+  std::vector<core::Pose> linkPose_;          // world pose of each multibody link's com frame
+  std::vector<core::Vec3> linkVelocity_;      // of its com, world
+  std::vector<core::Vec3> linkOmega_;
+  btAlignedObjectArray<btQuaternion> scratchRotations_;
+  btAlignedObjectArray<btVector3> scratchOrigins_;
+  core::Pose baseMa_ = core::Pose::Identity();  // vehicle frame in the base's com frame
+  double jawTarget_ = 0.0;
+  bool motorsEnabled_ = true;
+};
+
+}  // namespace panelsim::physics
