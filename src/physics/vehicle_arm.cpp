@@ -224,7 +224,7 @@ void VehicleArm::place(const core::Pose& wMa, const model::JointVector& q, doubl
     body_->setJointPos(k, joint.mimicMultiplier * body_->getJointPos(source) + joint.mimicOffset);
   }
   jawTarget_ = jaw;
-  update();
+  refresh();
 }
 
 void VehicleArm::moveFixedBase(const core::Pose& wMa) {
@@ -275,6 +275,11 @@ void VehicleArm::applyLoads(const core::Vec3& water, const Wrench& baseLoad) {
 }
 
 void VehicleArm::update() {
+  stepped_ = true;
+  refresh();
+}
+
+void VehicleArm::refresh() {
   body_->forwardKinematics(scratchRotations_, scratchOrigins_);
   body_->updateCollisionObjectWorldTransforms(scratchRotations_, scratchOrigins_);
   // Link velocities by the usual recursion from the base (com velocities, world frame).
@@ -331,13 +336,14 @@ model::JointVector VehicleArm::qdot() const {
 
 model::JointVector VehicleArm::torque() const {
   model::JointVector out(world_.arm.dof());
-  for (int i = 0; i < world_.arm.dof(); ++i) out[i] = armMotors_[i]->getAppliedImpulse(0) / dt_;
+  // Bullet allocates the motors' impulses at their first step.
+  for (int i = 0; i < world_.arm.dof(); ++i) out[i] = stepped_ ? armMotors_[i]->getAppliedImpulse(0) / dt_ : 0.0;
   return out;
 }
 
 double VehicleArm::jaw() const { return jawBodies_.empty() ? 0.0 : body_->getJointPos(jawBodies_[0]); }
 double VehicleArm::jawVelocity() const { return jawBodies_.empty() ? 0.0 : body_->getJointVel(jawBodies_[0]); }
-double VehicleArm::jawTorque() const { return jawMotor_ ? jawMotor_->getAppliedImpulse(0) / dt_ : 0.0; }
+double VehicleArm::jawTorque() const { return jawMotor_ && stepped_ ? jawMotor_->getAppliedImpulse(0) / dt_ : 0.0; }
 
 core::Pose VehicleArm::wMl(int urdfLink) const { return bodyPose(bodyOfLink_[urdfLink]) * bodyMlink_[urdfLink]; }
 

@@ -82,6 +82,7 @@ class VehicleArm {
 
  private:
   core::Pose bodyPose(int body) const;  // world pose of a body's Bullet frame (its com frame)
+  void refresh();                       // link poses and velocities from the joint state
 
   const model::World& world_;
   btMultiBodyDynamicsWorld& dynamics_;
@@ -107,6 +108,7 @@ class VehicleArm {
   core::Pose baseMa_ = core::Pose::Identity();  // vehicle frame in the base's com frame
   double jawTarget_ = 0.0;
   bool motorsEnabled_ = true;
+  bool stepped_ = false;
 };
 
 }  // namespace panelsim::physics
