@@ -60,6 +60,7 @@ void readValve(YamlMap m, ValveSpec& v, Locations& where) {
   m.read("mass", v.mass, Bound::positive());
   m.read("breakaway_torque", v.breakawayTorque, Bound::nonNegative());
   m.read("viscous_friction", v.viscousFriction, Bound::nonNegative());
+  m.read("stem_inertia", v.stemInertia, Bound::positive());
   m.read("range", v.range, Bound{0.0, 2.0 * M_PI, true});
   m.read("initial_angle", v.initialAngle, Bound::range(0.0, 2.0 * M_PI));
   readBox(m, "grasp_zone", v.graspZone);
@@ -338,7 +339,14 @@ void readRoot(YamlMap root, WorldSpec& w, Locations& where) {
   rates.read("control_hz", w.rates.controlHz, Bound::positive());
   rates.finish();
   if (w.rates.controlHz > w.rates.physicsHz) throw rates.error("control_hz", "must not exceed physics_hz");
-  readPanel(root.map("panel"), w.panel, where);
+  YamlMap panel = root.map("panel");
+  readPanel(panel, w.panel, where);
+  if (w.panel.valve.stemInertia < w.panel.valve.viscousFriction / w.rates.physicsHz) {
+    YamlMap valve = panel.map("valve");
+    throw valve.error(valve.has("stem_inertia") ? "stem_inertia" : "viscous_friction",
+                      "the valve's stem_inertia must be at least viscous_friction / rates.physics_hz (" +
+                          core::formatNumber(w.panel.valve.viscousFriction / w.rates.physicsHz) + " kg·m²) for the step to resolve it");
+  }
   readVehicle(root.map("vehicle"), w.vehicle, where);
   readCurrentSection(root.map("current"), w.current);
   YamlMap perturbation = root.map("perturbation");

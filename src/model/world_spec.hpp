@@ -26,6 +26,10 @@ struct ValveSpec {
   double mass = 0.3;               // kg, handle and stem
   double breakawayTorque = 0.6;    // N·m of static friction to overcome before it turns
   double viscousFriction = 0.3;    // N·m·s/rad once turning
+  // kg·m² about the stem of what turns with the handle inside the valve (stem, ball or plug),
+  // added to the handle's own; it must be at least viscous_friction / physics_hz for the step
+  // to resolve the viscous time constant.
+  double stemInertia = 0.005;
   double range = 1.5707963267948966;  // rad from closed (0) to open, at the end stops
   double initialAngle = 0.0;       // rad; 0 is closed
   // Where the jaws must touch the valve to hold it (object frame): the T-bar.
@@ -155,8 +159,10 @@ struct ArmSpec {
   std::vector<double> torqueLimit{60.0, 120.0, 80.0, 15.0};  // N·m per arm joint (estimates)
   std::vector<double> torqueConstant{10.0, 10.0, 10.0, 1.0}; // N·m/A: current = torque / constant
   double jawTorqueLimit = 10.0;                              // N·m
-  // Jaw opening (rad) at gripper command 1; command 0 is 0 (jaws together). 45°: the driver's limit.
-  double jawOpenAngle = 0.7853981633974483;
+  // Jaw opening (rad) at gripper command 1; command 0 is 0 (jaws together). 31.5°, within the
+  // driver's 0…45°: at the valve command (0.5) the 14 mm T-bar sits between the jaws with about
+  // 27° of play each way, and at the hot-stab command (0.9) the 30 mm handle passes between them.
+  double jawOpenAngle = 0.55;
   EncoderSpec encoders;
 };
 

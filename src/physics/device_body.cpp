@@ -8,9 +8,11 @@
 namespace panelsim::physics {
 
 DeviceBody::DeviceBody(const model::TriangleMesh& mesh, double mass, const core::Pose& wMo, const model::PhysicsSpec& physics,
-                       ShapeStore& shapes)
+                       ShapeStore& shapes, double axisInertia)
     : mass_(mass), volume_(mesh.volume()) {
-  const PrincipalInertia principal = principalInertia(meshMassProperties(mesh, mass));
+  MassProperties properties = meshMassProperties(mesh, mass);
+  properties.inertia += axisInertia * core::Vec3::UnitZ() * core::Vec3::UnitZ().transpose();
+  const PrincipalInertia principal = principalInertia(properties);
   cMo_ = principal.frame.inverse();
   auto compound = std::make_unique<btCompoundShape>();
   addMeshHulls(mesh, cMo_, physics.collisionMargin, *compound, shapes);

@@ -13,9 +13,10 @@ namespace panelsim::physics {
 
 class DeviceBody {
  public:
-  // `mesh` is in the object frame o; the body starts with its object frame at wMo.
+  // `mesh` is in the object frame o; the body starts with its object frame at wMo. `axisInertia`
+  // (kg·m²) is added about the object z axis: parts that turn with the device but are not in its mesh.
   DeviceBody(const model::TriangleMesh& mesh, double mass, const core::Pose& wMo, const model::PhysicsSpec& physics,
-             ShapeStore& shapes);
+             ShapeStore& shapes, double axisInertia = 0.0);
 
   btRigidBody& body() { return *body_; }
   const btRigidBody& body() const { return *body_; }

@@ -17,7 +17,7 @@ Valve::Valve(const model::ValveSpec& spec, const core::Pose& wMp, const model::T
     : spec_(spec),
       physics_(physics),
       dynamics_(dynamics),
-      device_(mesh, spec.mass, wMp * spec.pMo * aboutStem(spec.initialAngle), physics, shapes),
+      device_(mesh, spec.mass, wMp * spec.pMo * aboutStem(spec.initialAngle), physics, shapes, spec.stemInertia),
       wMclosed_(wMp * spec.pMo) {
   dynamics_.addRigidBody(&device_.body(), kValveGroup, kArmGroup | kConnectorGroup);
   // The joint frame sits at mid-range, so the stops are at ±range/2 (within Bullet's ±π).
