@@ -155,9 +155,16 @@ def arm_links():
     m = Mesh().cylinder(0.045, -0.02, 0.03)                                 # wrist roll housing (about the tool z)
     m.box((-0.05, -0.035, 0.02), (0.05, 0.035, 0.045))                      # palm carrying the jaw hinges
     links["part4_base"] = m
-    # Jaws: hinged at x = ∓0.04 on the palm; closed (opening 0) they meet on the centre line.
-    links["part4_jaw1"] = Mesh().box((0.0, -0.03, 0.0), (0.04, 0.03, 0.105))
-    m = Mesh().box((-0.04, -0.03, 0.0), (0.0, 0.03, 0.105))
+    # Jaws: hinged at x = ∓0.04 on the palm; closed (opening 0) the fingers meet on the centre line.
+    # Each finger starts 3 cm above its hinge, on a strut along its outer edge: hinged at the outside,
+    # a finger down to its hinge would close the V at its root even when open, and the 30 mm
+    # hot-stab handle could not reach the manipulation waypoint. (The strut is a touch narrower and
+    # longer than the cut-out, so the two boxes share no vertex and stay two convex pieces.)
+    m = Mesh().box((0.0, -0.029, 0.0), (0.015, 0.029, 0.032))
+    m.box((0.0, -0.03, 0.03), (0.04, 0.03, 0.105))
+    links["part4_jaw1"] = m
+    m = Mesh().box((-0.015, -0.029, 0.0), (0.0, 0.029, 0.032))
+    m.box((-0.04, -0.03, 0.03), (0.0, 0.03, 0.105))
     m.box((0.0, -0.035, 0.01), (0.006, 0.035, 0.11))                        # plate for the gripper marker
     links["part4_jaw2"] = m
     return links

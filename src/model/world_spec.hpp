@@ -161,7 +161,8 @@ struct ArmSpec {
   double jawTorqueLimit = 10.0;                              // N·m
   // Jaw opening (rad) at gripper command 1; command 0 is 0 (jaws together). 31.5°, within the
   // driver's 0…45°: at the valve command (0.5) the 14 mm T-bar sits between the jaws with about
-  // 27° of play each way, and at the hot-stab command (0.9) the 30 mm handle passes between them.
+  // 20° of play each way (so the valve's quarter turn ends before the wrist's right limit), and
+  // fully open the 30 mm hot-stab handle passes between them to the manipulation waypoint.
   double jawOpenAngle = 0.55;
   EncoderSpec encoders;
 };
@@ -219,7 +220,7 @@ struct ControllerSpec {
   double currentThreshold = 1.0;  // A on the wrist
   // Gripper commands, 0 closed to 1 open.
   double valveGripper = 0.5;
-  double hotstabGripper = 0.9;
+  double hotstabGripper = 1.0;  // fully open: the 30 mm handle passes between the jaws (FACTS: 0.8–1.0)
 };
 
 // A waypoint: a translation along the object's z axis (m), named as in the paper.

@@ -6,6 +6,7 @@ namespace panelsim::physics {
 
 namespace {
 constexpr double kTouchDistance = 1e-3;  // m: a contact point this close counts as touching
+constexpr double kClosing = 0.01;        // rad the jaw target must lie below the opening
 }
 
 Grasp::Grasp(VehicleArm& arm, btMultiBodyDynamicsWorld& dynamics, const model::PhysicsSpec& physics, double dt)
@@ -56,7 +57,8 @@ void Grasp::update() {
     }
     return;
   }
-  if (arm_.jawBody(0) < 0 || arm_.jawTorque() > -physics_.graspMinTorque) return;  // not pressing closed
+  // Closing force: the gripper is commanded closed from where it is, and its motor presses.
+  if (arm_.jawBody(0) < 0 || arm_.jawTarget() > jaw - kClosing || arm_.jawTorque() > -physics_.graspMinTorque) return;
   const btCollisionObject* jaw1 = arm_.collider(arm_.jawBody(0));
   const btCollisionObject* jaw2 = arm_.collider(arm_.jawBody(1));
   for (const Object& object : objects_) {

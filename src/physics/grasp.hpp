@@ -1,6 +1,6 @@
 #pragma once
-// Grasping. When both jaws touch an object inside its grasp zone while the jaw motor presses
-// closed (at least physics.grasp_min_torque), the object is held: a fixed constraint is made
+// Grasping. When both jaws touch an object inside its grasp zone while the gripper is commanded
+// to close and its motor presses closed (at least physics.grasp_min_torque), the object is held: a fixed constraint is made
 // between the palm and the object at their relative pose of that moment, bounded by
 // physics.grasp_max_force (beyond it the object slips in the jaws and is held where it slipped
 // to). It is released when the jaws open physics.grasp_release beyond the opening they gripped

@@ -49,7 +49,7 @@ void HotStab::engage() {
 
 double HotStab::position() const { return (wMs_.inverse() * wMh()).translation().z(); }
 
-double HotStab::depth() const { return std::max(0.0, spec_.insertionLength + position()); }
+double HotStab::depth() const { return engaged() ? std::max(0.0, spec_.insertionLength + position()) : 0.0; }
 
 bool HotStab::seated() const { return engaged() && position() > -kSeatTolerance; }
 

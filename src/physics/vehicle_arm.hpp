@@ -64,6 +64,7 @@ class VehicleArm {
   core::Vec3 vehicleAngularVelocity() const;
   model::JointVector q() const, qdot() const, torque() const;
   double jaw() const, jawVelocity() const, jawTorque() const;
+  double jawTarget() const { return jawTarget_; }  // the opening the gripper servoes to
   core::Pose wMl(int urdfLink) const;  // every URDF link
   // Net weight of the arm (N, pulling down) and where it acts in the vehicle frame, at the
   // current posture: what the vehicle's trim must carry.

@@ -117,9 +117,9 @@
   </joint>
   <link name="part4_jaw1">
     <inertial>
-      <origin xyz="0.02 0 0.0525" rpy="0 0 0"/>
+      <origin xyz="0.0183256351039 0 0.0606016166282" rpy="0 0 0"/>
       <mass value="0.4"/>
-      <inertia ixx="0.0004875" ixy="0" ixz="0" iyy="0.000420833333333" iyz="0" izz="0.000173333333333"/>
+      <inertia ixx="0.000408974545529" ixy="0" ixz="-2.98717524761e-05" iyy="0.00034447269991" iyz="0" izz="0.000173390687098"/>
     </inertial>
     <visual>
       <geometry><mesh filename="../../meshes/arm5e_part4_jaw1.obj"/></geometry>
@@ -137,9 +137,9 @@
   </joint>
   <link name="part4_jaw2">
     <inertial>
-      <origin xyz="-0.0167142857143 0 0.0535714285714" rpy="0 0 0"/>
+      <origin xyz="-0.0147406340058 0 0.0605004803074" rpy="0 0 0"/>
       <mass value="0.45"/>
-      <inertia ixx="0.000553010204082" ixy="0" ixz="-9.50510204082e-06" iyy="0.000491816326531" iyz="0" izz="0.000222734693878"/>
+      <inertia ixx="0.000476703566179" ixy="0" ixz="2.87637448197e-05" iyy="0.000414294908188" iyz="0" izz="0.000222009497629"/>
     </inertial>
     <visual>
       <geometry><mesh filename="../../meshes/arm5e_part4_jaw2.obj"/></geometry>
