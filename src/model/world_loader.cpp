@@ -42,14 +42,28 @@ void readMesh(YamlMap& m, const std::string& key, MeshRef& ref, Locations& where
   r.finish();
 }
 
+// A box in an object frame, written {min: [x, y, z], max: [x, y, z]}.
+void readBox(YamlMap& parent, const std::string& key, Eigen::AlignedBox3d& box) {
+  if (!parent.has(key)) return;
+  YamlMap m = parent.map(key);
+  core::Vec3 lo = box.min(), hi = box.max();
+  m.read("min", lo);
+  m.read("max", hi);
+  m.finish();
+  if ((lo.array() >= hi.array()).any()) throw m.error("max", "must exceed min on every axis");
+  box = Eigen::AlignedBox3d(lo, hi);
+}
+
 void readValve(YamlMap m, ValveSpec& v, Locations& where) {
   m.read("pose", v.pMo);
   readMesh(m, "mesh", v.mesh, where);
   m.read("mass", v.mass, Bound::positive());
   m.read("breakaway_torque", v.breakawayTorque, Bound::nonNegative());
   m.read("viscous_friction", v.viscousFriction, Bound::nonNegative());
+  m.read("stem_inertia", v.stemInertia, Bound::positive());
   m.read("range", v.range, Bound{0.0, 2.0 * M_PI, true});
   m.read("initial_angle", v.initialAngle, Bound::range(0.0, 2.0 * M_PI));
+  readBox(m, "grasp_zone", v.graspZone);
   m.finish();
   if (v.initialAngle > v.range) throw m.error("initial_angle", "must be within range (" + core::formatNumber(v.range) + ")");
 }
@@ -63,6 +77,7 @@ void readHotStab(YamlMap m, HotStabSpec& h, Locations& where) {
   m.read("insertion_friction", h.insertionFriction, Bound::nonNegative());
   m.read("detent_force", h.detentForce, Bound::nonNegative());
   m.read("detent_travel", h.detentTravel, Bound::positive());
+  readBox(m, "grasp_zone", h.graspZone);
   m.finish();
   if (h.detentTravel >= h.insertionLength) throw m.error("detent_travel", "must be shorter than insertion_length");
 }
@@ -199,6 +214,8 @@ void readArm(YamlMap m, ArmSpec& a, Locations& where) {
   m.read("torque_limit", a.torqueLimit, Bound::positive());
   m.read("torque_constant", a.torqueConstant, Bound::positive());
   m.read("jaw_torque_limit", a.jawTorqueLimit, Bound::positive());
+  where[m.keyPath("jaw_open")] = m.location("jaw_open");
+  m.read("jaw_open", a.jawOpenAngle, Bound::positive());
   YamlMap e = m.map("encoders");
   for (const char* key : {"offset", "drift"}) {
     where[e.keyPath(key)] = e.location(key);
@@ -299,6 +316,22 @@ void readTask(YamlMap m, TaskSpec& t, Locations& where) {
   m.finish();
 }
 
+void readPhysics(YamlMap m, PhysicsSpec& p) {
+  m.read("solver_iterations", p.solverIterations, Bound::range(1, 1000));
+  m.read("collision_margin", p.collisionMargin, Bound{0.0, 0.05, true});
+  m.read("contact_friction", p.contactFriction, Bound::nonNegative());
+  m.read("gravity", p.gravity, Bound::nonNegative());
+  m.read("arm_buoyancy", p.armBuoyancy, Bound::range(0.0, 1.0));
+  m.read("link_drag_coefficient", p.linkDragCoefficient, Bound::nonNegative());
+  m.read("gripper_gain", p.gripperGain, Bound::positive());
+  m.read("grasp_min_torque", p.graspMinTorque, Bound::nonNegative());
+  m.read("grasp_max_force", p.graspMaxForce, Bound::positive());
+  m.read("grasp_release", p.graspRelease, Bound::positive());
+  m.read("capture_radius", p.captureRadius, Bound::positive());
+  m.read("capture_angle", p.captureAngle, Bound{0.0, M_PI / 2, true});
+  m.finish();
+}
+
 void readRoot(YamlMap root, WorldSpec& w, Locations& where) {
   root.read("name", w.name);
   YamlMap rates = root.map("rates");
@@ -306,10 +339,22 @@ void readRoot(YamlMap root, WorldSpec& w, Locations& where) {
   rates.read("control_hz", w.rates.controlHz, Bound::positive());
   rates.finish();
   if (w.rates.controlHz > w.rates.physicsHz) throw rates.error("control_hz", "must not exceed physics_hz");
-  readPanel(root.map("panel"), w.panel, where);
+  YamlMap panel = root.map("panel");
+  readPanel(panel, w.panel, where);
+  if (w.panel.valve.stemInertia < w.panel.valve.viscousFriction / w.rates.physicsHz) {
+    YamlMap valve = panel.map("valve");
+    throw valve.error(valve.has("stem_inertia") ? "stem_inertia" : "viscous_friction",
+                      "the valve's stem_inertia must be at least viscous_friction / rates.physics_hz (" +
+                          core::formatNumber(w.panel.valve.viscousFriction / w.rates.physicsHz) + " kg·m²) for the step to resolve it");
+  }
   readVehicle(root.map("vehicle"), w.vehicle, where);
   readCurrentSection(root.map("current"), w.current);
-  readPerturbation(root.map("perturbation"), w.perturbation);
+  YamlMap perturbation = root.map("perturbation");
+  readPerturbation(perturbation, w.perturbation);
+  if (w.perturbation.kind == PerturbationKind::Wrench && w.perturbation.active() && w.vehicle.mode == BaseMode::Fixed) {
+    throw perturbation.error(w.perturbation.sinusoids.empty() ? "table" : "sinusoids",
+                             "a wrench cannot move a fixed vehicle: set vehicle.mode: docked, or perturbation.kind: displacement");
+  }
   readArm(root.map("arm"), w.arm, where);
   readNamed(root.map("cameras"), w.cameras, [](YamlMap m, CameraSpec& c) { readCamera(std::move(m), c); });
   readNamed(root.map("markers"), w.markers, [&](YamlMap m, MarkerSpec& k) { readMarker(std::move(m), k, where); });
@@ -323,6 +368,7 @@ void readRoot(YamlMap root, WorldSpec& w, Locations& where) {
   referee.read("valve_tolerance", w.referee.valveTolerance, Bound::positive());
   referee.read("joint_limit_tolerance", w.referee.jointLimitTolerance, Bound::nonNegative());
   referee.finish();
+  readPhysics(root.map("physics"), w.physics);
   root.finish();
 }
 
@@ -368,6 +414,10 @@ void checkAgainstArm(const WorldSpec& w, const ArmModel& arm, const Locations& w
                                    core::formatNumber(j.lower) + ", " + core::formatNumber(j.upper) + "]");
       }
     }
+  }
+  if (arm.gripperJoint >= 0 && w.arm.jawOpenAngle > arm.joints[arm.gripperJoint].upper) {
+    throw core::InputError(at("arm.jaw_open"), "arm.jaw_open",
+                           "must not exceed the gripper joint's upper limit (" + core::formatNumber(arm.joints[arm.gripperJoint].upper) + ")");
   }
   for (const auto& marker : w.markers) {
     if (marker.attachedTo != "panel" && arm.linkIndex(marker.attachedTo) < 0) {

@@ -26,8 +26,14 @@ struct ValveSpec {
   double mass = 0.3;               // kg, handle and stem
   double breakawayTorque = 0.6;    // N·m of static friction to overcome before it turns
   double viscousFriction = 0.3;    // N·m·s/rad once turning
+  // kg·m² about the stem of what turns with the handle inside the valve (stem, ball or plug),
+  // added to the handle's own; it must be at least viscous_friction / physics_hz for the step
+  // to resolve the viscous time constant.
+  double stemInertia = 0.005;
   double range = 1.5707963267948966;  // rad from closed (0) to open, at the end stops
   double initialAngle = 0.0;       // rad; 0 is closed
+  // Where the jaws must touch the valve to hold it (object frame): the T-bar.
+  Eigen::AlignedBox3d graspZone{core::Vec3(-0.045, -0.012, -0.005), core::Vec3(0.045, 0.012, 0.02)};
 };
 
 // The hot-stab connector in its socket: prismatic along the object z axis.
@@ -42,6 +48,8 @@ struct HotStabSpec {
   double insertionFriction = 4.0; // N of Coulomb friction along the axis while inserted
   double detentForce = 25.0;      // N to pull it out of, or push it past, the seated detent
   double detentTravel = 0.01;     // m over which the detent acts, before the seat
+  // Where the jaws must touch the connector to hold it (object frame, seated): the handle.
+  Eigen::AlignedBox3d graspZone{core::Vec3(-0.02, -0.02, -0.005), core::Vec3(0.02, 0.02, 0.092)};
 };
 
 struct PanelSpec {
@@ -151,6 +159,11 @@ struct ArmSpec {
   std::vector<double> torqueLimit{60.0, 120.0, 80.0, 15.0};  // N·m per arm joint (estimates)
   std::vector<double> torqueConstant{10.0, 10.0, 10.0, 1.0}; // N·m/A: current = torque / constant
   double jawTorqueLimit = 10.0;                              // N·m
+  // Jaw opening (rad) at gripper command 1; command 0 is 0 (jaws together). 31.5°, within the
+  // driver's 0…45°: at the valve command (0.5) the 14 mm T-bar sits between the jaws with about
+  // 20° of play each way (so the valve's quarter turn ends before the wrist's right limit), and
+  // fully open the 30 mm hot-stab handle passes between them to the manipulation waypoint.
+  double jawOpenAngle = 0.55;
   EncoderSpec encoders;
 };
 
@@ -207,7 +220,7 @@ struct ControllerSpec {
   double currentThreshold = 1.0;  // A on the wrist
   // Gripper commands, 0 closed to 1 open.
   double valveGripper = 0.5;
-  double hotstabGripper = 0.9;
+  double hotstabGripper = 1.0;  // fully open: the 30 mm handle passes between the jaws (FACTS: 0.8–1.0)
 };
 
 // A waypoint: a translation along the object's z axis (m), named as in the paper.
@@ -232,6 +245,23 @@ struct TasksSpec {
 struct RefereeSpec {
   double valveTolerance = 0.1;        // rad: "open" within this of the range, "closed" within this of 0
   double jointLimitTolerance = 0.01;  // rad past a limit before it counts as exceeded
+// Parameters of the physics engine and of the physical models that the sections above do not
+// name (src/physics uses them; worlds/README.md documents them).
+struct PhysicsSpec {
+  int solverIterations = 10;      // of Bullet's multibody constraint solver
+  double collisionMargin = 0.001; // m; Bullet's default 4 cm would swallow a 14 mm handle
+  double contactFriction = 0.6;   // Coulomb coefficient of every contact (metal on metal, wet)
+  double gravity = 9.81;          // m/s²
+  // Fraction of each arm link's weight that its buoyancy cancels (the ARM5E is nearly neutral in
+  // water); the rest pulls down at the link's centre of mass. The vehicle is trimmed neutral.
+  double armBuoyancy = 0.9;
+  double linkDragCoefficient = 1.0;  // current drag on arm links and devices (bounding-box areas)
+  double gripperGain = 10.0;         // 1/s: jaw velocity = gain × (target − opening), capped
+  double graspMinTorque = 0.3;       // N·m the jaw motor must press closed with to hold an object
+  double graspMaxForce = 300.0;      // N (and N·m): beyond this a held object slips in the jaws
+  double graspRelease = 0.03;        // rad the jaws must open beyond their grip to let go
+  double captureRadius = 0.005;      // m: how far off the socket axis the probe tip may enter
+  double captureAngle = 0.08726646259971647;  // rad (5°): how far off the axis it may be tilted
 };
 
 struct WorldSpec {
@@ -249,6 +279,7 @@ struct WorldSpec {
   ControllerSpec controller;
   TasksSpec tasks;
   RefereeSpec referee;
+  PhysicsSpec physics;
 };
 
 // The built-in world with the project's meshes and URDF under `dataDir` (the source tree).
