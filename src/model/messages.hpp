@@ -7,6 +7,7 @@
 // include each other (sensing may not include physics, control may not include sensing). No
 // Bullet, OpenCV, FCL or OMPL type appears here. Control and mission never see TrueState: the
 // sim layer hands them Measurements only; the referee (sim) judges outcomes from TrueState.
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,10 @@ struct MarkerDetection {
   int id = 0;
   core::Pose cMm = core::Pose::Identity();  // camera M marker (the chosen IPPE solution)
   double reprojectionError = 0.0;     // px
+  // The other solution of the planar ambiguity (IPPE gives two), kept for whoever can judge it
+  // better (e.g. against a kinematic prediction); its error is infinite when there was none.
+  core::Pose cMmAlternative = core::Pose::Identity();
+  double alternativeReprojectionError = HUGE_VAL;
   double viewAngle = 0.0;             // rad between the marker normal and the line of sight
 };
 

@@ -206,6 +206,8 @@ void readArm(YamlMap m, ArmSpec& a, Locations& where) {
   }
   e.read("noise", a.encoders.noise, Bound::nonNegative());
   e.read("resolution", a.encoders.resolution, Bound::nonNegative());
+  e.read("offset_time", a.encoders.offsetTime, Bound::nonNegative());
+  e.read("current_noise", a.encoders.currentNoise, Bound::nonNegative());
   e.finish();
   m.finish();
 }
@@ -235,6 +237,7 @@ void readMarker(YamlMap m, MarkerSpec& k, Locations& where) {
   m.read("size", k.size, Bound::positive());
   m.read("dictionary", k.dictionary);
   m.read("id", k.id, Bound::nonNegative());
+  m.read("quiet_zone", k.quietZone, Bound::nonNegative());
   m.finish();
   if (k.attachedTo.empty()) throw m.error("attached_to", "missing: an arm link name or 'panel'");
   if (!k.object.empty() && k.object != "valve" && k.object != "hotstab") throw m.error("object", "'" + k.object + "' is not one of: valve, hotstab");
@@ -267,6 +270,44 @@ void readNamed(YamlMap m, std::vector<T>& entries, F&& readEntry) {
 void readVision(YamlMap m, VisionSpec& v) {
   m.readChoice<VisionMode>("mode", v.mode, {{"image", VisionMode::Image}, {"corners", VisionMode::Corners}, {"ideal", VisionMode::Ideal}});
   m.read("pixel_noise", v.pixelNoise, Bound::nonNegative());
+  m.read("corner_bias", v.cornerBias, Bound::range(-3.0, 3.0));
+  m.read("min_marker_pixels", v.minMarkerPixels, Bound::nonNegative());
+  const Bound unit = Bound::range(0.0, 1.0);
+  YamlMap w = m.map("water");
+  w.read("turbidity", v.water.turbidity, Bound::range(0.0, 20.0));
+  w.read("attenuation", v.water.attenuation, Bound::nonNegative());
+  w.read("veiling_light", v.water.veilingLight, unit);
+  w.read("backscatter", v.water.backscatter, Bound::nonNegative());
+  w.read("forward_scatter", v.water.forwardScatter, Bound::nonNegative());
+  w.finish();
+  YamlMap l = m.map("lamp");
+  l.read("intensity", v.lamp.intensity, Bound::nonNegative());
+  l.read("beam_angle", v.lamp.beamAngle, Bound{0.0, M_PI / 2, true});
+  l.read("reference_range", v.lamp.referenceRange, Bound::positive());
+  l.read("ambient", v.lamp.ambient, Bound::nonNegative());
+  l.finish();
+  YamlMap i = m.map("imaging");
+  i.read("read_noise", v.imaging.readNoise, Bound::nonNegative());
+  i.read("shot_noise", v.imaging.shotNoise, Bound::nonNegative());
+  i.read("focus_distance", v.imaging.focusDistance, Bound::positive());
+  i.read("defocus", v.imaging.defocus, Bound::nonNegative());
+  i.read("exposure", v.imaging.exposure, Bound::range(0.0, 1.0));
+  i.read("supersampling", v.imaging.supersampling, Bound::range(1.0, 8.0));
+  i.finish();
+  YamlMap d = m.map("detector");
+  d.readChoice<CornerRefinement>("corner_refinement", v.detector.refinement,
+                                 {{"none", CornerRefinement::None}, {"subpix", CornerRefinement::Subpix},
+                                  {"contour", CornerRefinement::Contour}, {"apriltag", CornerRefinement::AprilTag}});
+  d.read("subpix_window", v.detector.subpixWindow, Bound::range(1.0, 20.0));
+  d.read("threshold_window_min", v.detector.thresholdWindowMin, Bound::range(3.0, 99.0));
+  d.read("threshold_window_max", v.detector.thresholdWindowMax, Bound::range(3.0, 99.0));
+  d.read("threshold_window_step", v.detector.thresholdWindowStep, Bound::range(1.0, 99.0));
+  if (v.detector.thresholdWindowMax < v.detector.thresholdWindowMin) throw d.error("threshold_window_max", "must not be below threshold_window_min");
+  d.read("max_reprojection_error", v.detector.maxReprojectionError, Bound::positive());
+  d.read("max_view_angle", v.detector.maxViewAngle, Bound{0.0, M_PI / 2});
+  d.read("ambiguity_ratio", v.detector.ambiguityRatio, Bound::range(1.0, 1e6));
+  d.read("continuity_timeout", v.detector.continuityTimeout, Bound::nonNegative());
+  d.finish();
   m.finish();
 }
 

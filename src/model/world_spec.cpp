@@ -40,6 +40,7 @@ WorldSpec defaultWorldSpec(const std::filesystem::path& dataDir) {
   valve.object = "valve";
   valve.pose = core::makePose({0.27, -0.17, 0.04}, {-0.7853981633974483, 0.0, 0.0});
   valve.size = 0.08;
+  valve.quietZone = 0.015;  // the 110 mm plate of scripts/make_models.py
   valve.id = 1;
   w.markers.push_back(valve);
   MarkerSpec hotstab = valve;

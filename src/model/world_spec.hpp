@@ -139,6 +139,10 @@ struct EncoderSpec {
   std::vector<double> drift{0.0, 0.0, 0.0, 0.0};   // rad/s
   double noise = 0.0;                              // rad, standard deviation
   double resolution = 0.0;                         // rad per count (0: none)
+  // s: when the offset appears (0: from the start). Later than 0 models an arm that is calibrated
+  // when the visual controller initialises and loses its calibration afterwards (a slipped joint).
+  double offsetTime = 0.0;
+  double currentNoise = 0.0;                       // A, standard deviation of each joint current
 };
 
 struct ArmSpec {
@@ -180,13 +184,71 @@ struct MarkerSpec {
   double size = 0.06;       // m, side of the black square
   std::string dictionary = "DICT_4X4_50";
   int id = 0;
+  double quietZone = 0.01;  // m of white plate around the black square, each side
 };
 
 enum class VisionMode { Image, Corners, Ideal };
 
+// Underwater image formation (image mode). Colours are (red, green, blue), 0..1 of full scale.
+// Light from the lamp beside the camera reaches a surface at range r and returns:
+//   I = albedo · lamp(θ) · cos(incidence) · exp(−2·β·r) + veiling · (1 − exp(−β·r))
+// then blurs (forward scatter, defocus, motion), gains shot and read noise and is quantised.
+struct WaterSpec {
+  // Scales attenuation, backscatter and forward scatter together: 0 is clear, 1 the tank's water,
+  // 3 a murky harbour. It multiplies β, which sets both the light lost and how fast the veiling
+  // light builds up with range, and the forward-scatter blur.
+  double turbidity = 1.0;
+  core::Vec3 attenuation{0.45, 0.12, 0.09};   // 1/m per channel (β), at turbidity 1
+  core::Vec3 veilingLight{0.06, 0.32, 0.36};  // the backscatter's colour at infinite range
+  double backscatter = 1.0;                   // scale of the veiling light
+  double forwardScatter = 0.4;                // px of Gaussian blur σ per metre of range, at turbidity 1
+};
+
+struct LampSpec {
+  double intensity = 1.1;     // irradiance on the axis at 1 m, in albedo units
+  double beamAngle = 0.6;     // rad off the axis at which the light halves (a cos^n spot)
+  double referenceRange = 0.6;  // m: irradiance falls as (reference / r)² beyond this range
+  double ambient = 0.03;      // daylight from above, unattenuated (0 in deep water)
+};
+
+struct ImagingSpec {
+  double readNoise = 2.0;      // grey levels (of 255), standard deviation
+  double shotNoise = 0.05;     // grey levels² per grey level: σ² = read² + shot · I
+  double focusDistance = 0.7;  // m, where the lens is sharp
+  double defocus = 1.2;        // px of blur σ per dioptre of |1/r − 1/focus|
+  double exposure = 0.008;     // s: motion blur from relative motion during the exposure
+  int supersampling = 2;       // per axis, for an anti-aliased marker (1: none)
+};
+
+enum class CornerRefinement { None, Subpix, Contour, AprilTag };
+
+struct DetectorSpec {
+  CornerRefinement refinement = CornerRefinement::Subpix;
+  int subpixWindow = 2;                 // px; OpenCV's default 5 overshoots on small markers
+  // Adaptive-threshold windows tried (px, odd): OpenCV's defaults 3 to 23 by 10 cost three
+  // passes, and the 3 px one mostly finds noise; one 15 px window finds markers of 12 px and up.
+  int thresholdWindowMin = 15;
+  int thresholdWindowMax = 15;
+  int thresholdWindowStep = 10;
+  double maxReprojectionError = 1.5;    // px (RMS over the corners): worse detections are dropped
+  double maxViewAngle = 1.3089969389957472;  // rad (75°) between the marker normal and the view
+  // IPPE's two planar solutions: the one with the lower reprojection error wins when the other's
+  // is this many times larger; otherwise the one nearer the marker's last pose (continuity).
+  double ambiguityRatio = 3.0;
+  double continuityTimeout = 2.0;       // s: an older last pose does not count
+};
+
 struct VisionSpec {
   VisionMode mode = VisionMode::Corners;
-  double pixelNoise = 0.5;  // px, standard deviation of corner noise (corners mode) or grey-level noise scale
+  double pixelNoise = 0.5;  // px, standard deviation of each corner coordinate (corners mode)
+  // corners mode: each projected corner moves this many px toward the marker centre, the bias that
+  // detection of a rendered image shows (calibrated against image mode, tests/sensing).
+  double cornerBias = 0.0;
+  double minMarkerPixels = 12.0;  // corners mode: a marker with a shorter side is not detected
+  WaterSpec water;
+  LampSpec lamp;
+  ImagingSpec imaging;
+  DetectorSpec detector;
 };
 
 enum class ValveStopMode { Current, Position };
