@@ -270,7 +270,10 @@ void readNamed(YamlMap m, std::vector<T>& entries, F&& readEntry) {
 void readVision(YamlMap m, VisionSpec& v) {
   m.readChoice<VisionMode>("mode", v.mode, {{"image", VisionMode::Image}, {"corners", VisionMode::Corners}, {"ideal", VisionMode::Ideal}});
   m.read("pixel_noise", v.pixelNoise, Bound::nonNegative());
+  m.read("pixel_noise_per_blur", v.pixelNoisePerBlur, Bound::nonNegative());
+  m.read("pixel_noise_near_limit", v.pixelNoiseNearLimit, Bound::nonNegative());
   m.read("corner_bias", v.cornerBias, Bound::range(-3.0, 3.0));
+  m.read("corner_bias_per_blur", v.cornerBiasPerBlur, Bound::range(-3.0, 3.0));
   m.read("min_marker_pixels", v.minMarkerPixels, Bound::nonNegative());
   const Bound unit = Bound::range(0.0, 1.0);
   YamlMap w = m.map("water");

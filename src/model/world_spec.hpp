@@ -215,7 +215,7 @@ struct ImagingSpec {
   double readNoise = 2.0;      // grey levels (of 255), standard deviation
   double shotNoise = 0.05;     // grey levels² per grey level: σ² = read² + shot · I
   double focusDistance = 0.7;  // m, where the lens is sharp
-  double defocus = 1.2;        // px of blur σ per dioptre of |1/r − 1/focus|
+  double defocus = 0.6;        // px of blur σ per dioptre of |1/r − 1/focus|
   double exposure = 0.008;     // s: motion blur from relative motion during the exposure
   int supersampling = 2;       // per axis, for an anti-aliased marker (1: none)
 };
@@ -240,11 +240,21 @@ struct DetectorSpec {
 
 struct VisionSpec {
   VisionMode mode = VisionMode::Corners;
-  double pixelNoise = 0.5;  // px, standard deviation of each corner coordinate (corners mode)
-  // corners mode: each projected corner moves this many px toward the marker centre, the bias that
-  // detection of a rendered image shows (calibrated against image mode, tests/sensing).
-  double cornerBias = 0.0;
-  double minMarkerPixels = 12.0;  // corners mode: a marker with a shorter side is not detected
+  // corners mode: each projected corner moves toward the marker centre by
+  //   cornerBias + cornerBiasPerBlur · σ  px
+  // plus a Gaussian draw of pixelNoiseNearLimit · (minMarkerPixels / side)⁴ px shared by the four
+  // (side: the square root of the marker's image area: the apparent size wavers near the limit),
+  // and gains Gaussian noise of pixelNoise + pixelNoisePerBlur · σ px per coordinate, σ being the
+  // image blur at the marker's range (forward scatter and defocus). The defaults are what detection
+  // of rendered images shows with the default detector (tests/sensing/corner_model_test.cpp).
+  double pixelNoise = 0.12;
+  double pixelNoisePerBlur = 0.05;
+  double pixelNoiseNearLimit = 0.4;
+  double cornerBias = 0.1;
+  double cornerBiasPerBlur = 0.25;
+  // corners mode: a marker whose image covers fewer than this² px is not detected. Image mode's
+  // 50% point, measured for 4x4 markers: about 2.6 px per module.
+  double minMarkerPixels = 15.5;
   WaterSpec water;
   LampSpec lamp;
   ImagingSpec imaging;

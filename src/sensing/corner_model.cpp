@@ -9,7 +9,7 @@ constexpr double kNear = 0.02;  // m
 }
 
 CornerModel::CornerModel(const MarkerSet& markers, const Camera& camera, const model::VisionSpec& vision)
-    : markers_(&markers), camera_(&camera), vision_(vision) {}
+    : markers_(&markers), camera_(&camera), vision_(vision), optics_(vision) {}
 
 CornerSet CornerModel::corners(const model::TrueState& state, const Visibility* visibility, core::RandomStream* noise) const {
   CornerSet found;
@@ -33,11 +33,12 @@ CornerSet CornerModel::corners(const model::TrueState& state, const Visibility* 
     if (!inFront) continue;
     camera_->project(cP, px);
     bool inside = true;
-    double side = HUGE_VAL;
+    double area = 0.0;  // shoelace, px²
     for (int k = 0; k < 4; ++k) {
       inside = inside && px[k].x >= 0.0 && px[k].y >= 0.0 && px[k].x <= camera_->width() - 1.0 && px[k].y <= camera_->height() - 1.0;
-      side = std::min(side, cv::norm(px[k] - px[(k + 1) % 4]));
+      area += 0.5 * (px[k].x * px[(k + 1) % 4].y - px[k].y * px[(k + 1) % 4].x);
     }
+    const double side = std::sqrt(std::abs(area));
     if (!inside || side < vision_.minMarkerPixels) continue;
     if (visibility) {
       bool hidden = false;
@@ -49,12 +50,17 @@ CornerSet CornerModel::corners(const model::TrueState& state, const Visibility* 
     }
     MarkerCorners out;
     const cv::Point2d centre = 0.25 * (px[0] + px[1] + px[2] + px[3]);
+    const double blur = optics_.blurSigma(cMm.translation().norm());
+    const double sigma = vision_.pixelNoise + vision_.pixelNoisePerBlur * blur;
+    // Near the detection limit the marker's apparent size wavers: one draw for all four corners.
+    const double scaleNoise = vision_.pixelNoiseNearLimit * std::pow(vision_.minMarkerPixels / side, 4);
+    const double bias = vision_.cornerBias + vision_.cornerBiasPerBlur * blur + (noise ? noise->normal(0.0, scaleNoise) : 0.0);
     for (int k = 0; k < 4; ++k) {
       cv::Point2d p = px[k];
       if (noise) {
         const cv::Point2d inward = centre - p;
-        p += inward * (vision_.cornerBias / cv::norm(inward));
-        p += cv::Point2d(noise->normal(0.0, vision_.pixelNoise), noise->normal(0.0, vision_.pixelNoise));
+        p += inward * (bias / cv::norm(inward));
+        p += cv::Point2d(noise->normal(0.0, sigma), noise->normal(0.0, sigma));
       }
       out[k] = cv::Point2f(static_cast<float>(p.x), static_cast<float>(p.y));
     }

@@ -1,15 +1,16 @@
 #pragma once
 // Corners mode and ideal mode: the corners a detector would report, without an image. The true
 // corners are projected through the camera (distortion included); in corners mode each then moves
-// model::VisionSpec::cornerBias px toward the marker's centre (the systematic error a rendered
-// image shows, ../shared/FACTS.md: it, not the noise, dominates the pose error) and gains
-// Gaussian noise of pixelNoise px per coordinate. A marker is left out when it faces away, lies
-// partly outside the image, is smaller than minMarkerPixels, is seen more obliquely than the
+// toward the marker's centre (the systematic error a rendered image shows, ../shared/FACTS.md: it,
+// not the noise, dominates the pose error) and gains Gaussian noise, both growing with the image
+// blur at the marker's range (model::VisionSpec: cornerBias, pixelNoise and their per-blur terms). A marker is left out when it faces away, lies
+// partly outside the image, covers fewer than minMarkerPixels² px, is seen more obliquely than the
 // detector accepts, or when any ray to its corners or centre is blocked.
 #include "core/random.hpp"
 #include "model/messages.hpp"
 #include "sensing/camera.hpp"
 #include "sensing/marker_detector.hpp"
+#include "sensing/underwater.hpp"
 #include "sensing/visibility.hpp"
 
 namespace panelsim::sensing {
@@ -25,6 +26,7 @@ class CornerModel {
   const MarkerSet* markers_;
   const Camera* camera_;
   model::VisionSpec vision_;
+  WaterOptics optics_;
 };
 
 }  // namespace panelsim::sensing

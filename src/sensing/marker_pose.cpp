@@ -43,10 +43,12 @@ std::optional<model::MarkerDetection> MarkerPoseEstimator::estimate(std::size_t 
   const int n = cv::solvePnPGeneric(objectPoints_[marker], image, camera_->K(), camera_->distortion(), rvecs, tvecs, false,
                                     cv::SOLVEPNP_IPPE_SQUARE, cv::noArray(), cv::noArray(), errors);
   if (n < 1) return std::nullopt;
-  // solvePnPGeneric sorts the solutions by reprojection error.
+  errors.convertTo(errors, CV_64F);  // float points give float errors
   core::Pose solutions[2];
   double error[2] = {errors.at<double>(0), n > 1 ? errors.at<double>(1) : HUGE_VAL};
   for (int k = 0; k < n && k < 2; ++k) solutions[k] = poseFromRvecTvec(rvecs[k], tvecs[k]);
+  // IPPE does not always return the better solution first.
+  if (error[1] < error[0]) std::swap(solutions[0], solutions[1]), std::swap(error[0], error[1]);
   int chosen = 0;
   const Last& last = last_[marker];
   if (n < 2 || error[1] > detector_.ambiguityRatio * error[0]) {
