@@ -1,0 +1,93 @@
+#include "control/visual_kinematic_controller.hpp"
+
+#include "core/error.hpp"
+#include "model/ik.hpp"
+#include "model/kinematics.hpp"
+
+namespace panelsim::control {
+
+VisualKinematicController::VisualKinematicController(std::shared_ptr<const model::World> world, const std::string& marker,
+                                                     VisualControllerOptions options)
+    : world_(std::move(world)), options_(options), marker_(marker) {
+  for (const auto& m : world_->spec.markers) {
+    if (m.name != marker) continue;
+    link_ = world_->arm.linkIndex(m.attachedTo);
+    lMm_ = m.pose;
+  }
+  if (link_ < 0) {
+    throw core::InputError({world_->spec.source.string(), 0}, "markers." + marker, "the visual kinematic controller needs a marker on an arm link");
+  }
+  q_ = model::JointVector::Zero(world_->arm.dof());
+}
+
+core::Pose VisualKinematicController::cMe(const core::Pose& cMm, double jaw) const {
+  // eMl depends on the jaw only (the marker's link hangs below the wrist), but is evaluated at the
+  // estimates so that a marker on any link is handled.
+  const core::Pose eMl = model::tipPose(world_->arm, q_).inverse() * model::linkPose(world_->arm, q_, jaw, link_);
+  return cMm * (eMl * lMm_).inverse();
+}
+
+core::Pose VisualKinematicController::bMe() const { return model::tipPose(world_->arm, q_); }
+
+const model::MarkerDetection* VisualKinematicController::findDetection(const model::Measurements& m) const {
+  if (!m.newFrame) return nullptr;
+  for (const auto& d : m.detections)
+    if (d.marker == marker_) return &d;
+  return nullptr;
+}
+
+void VisualKinematicController::deadReckon(const model::Measurements& m) {
+  if (!hasEncoders_) {
+    q_ = m.encoders;
+    hasEncoders_ = true;
+  } else {
+    q_ += m.encoders - lastEncoders_;
+  }
+  lastEncoders_ = m.encoders;
+  jaw_ = m.jawEncoder;
+}
+
+bool VisualKinematicController::initialise(const model::Measurements& m) {
+  const model::MarkerDetection* d = findDetection(m);
+  if (!d) return false;
+  q_ = m.encoders;  // calibrated, by the caller's word
+  lastEncoders_ = m.encoders;
+  hasEncoders_ = true;
+  jaw_ = m.jawEncoder;
+  bMc_ = bMe() * cMe(d->cMm, jaw_).inverse();
+  camera_ = m.camera;
+  initialised_ = true;
+  return true;
+}
+
+void VisualKinematicController::setCameraPose(const std::string& camera, const core::Pose& bMc) {
+  camera_ = camera;
+  bMc_ = bMc;
+  initialised_ = true;
+}
+
+void VisualKinematicController::update(const model::Measurements& m) {
+  deadReckon(m);
+  const model::MarkerDetection* d = findDetection(m);
+  if (!d) return;
+  if (!initialised_ || m.camera != camera_) {
+    lastStatus_ = CorrectionStatus::NotInitialised;
+    return;
+  }
+  const core::Pose bMeSeen = bMc_ * cMe(d->cMm, jaw_);
+  if (options_.maxJump > 0.0 && (bMeSeen.translation() - bMe().translation()).norm() > options_.maxJump) {
+    lastStatus_ = CorrectionStatus::Jump;
+    return;
+  }
+  const auto* analytic = world_->analyticIk ? &*world_->analyticIk : nullptr;
+  const model::IkResult ik = model::solvePoseIk(world_->arm, bMeSeen, q_, analytic);
+  if (!ik.solved()) {
+    lastStatus_ = CorrectionStatus::Unreachable;
+    return;
+  }
+  q_ += options_.blend * (ik.q - q_);
+  lastStatus_ = CorrectionStatus::Applied;
+  ++corrections_;
+}
+
+}  // namespace panelsim::control
