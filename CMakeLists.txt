@@ -24,6 +24,8 @@ find_package(assimp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(fcl 0.7 REQUIRED)
+find_package(ompl 1.5 REQUIRED)  # its config adds Boost serialization/filesystem/system and libode
 
 include(cmake/Layers.cmake)
 
@@ -35,7 +37,8 @@ target_include_directories(panelsim_model SYSTEM PUBLIC ${urdfdom_INCLUDE_DIRS})
 panelsim_layer(physics  LAYERS model)
 panelsim_layer(sensing  LAYERS model)
 panelsim_layer(control  LAYERS model)
-panelsim_layer(planning LAYERS model)
+panelsim_layer(planning LAYERS model LIBS fcl ${OMPL_LIBRARIES})
+target_include_directories(panelsim_planning SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
 panelsim_layer(sim      LAYERS physics sensing)
 panelsim_layer(mission  LAYERS control planning sim)
 panelsim_layer(study    LAYERS mission)

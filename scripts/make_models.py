@@ -257,8 +257,11 @@ def hotstab_socket():
     return Mesh().tube(0.017, 0.045, 0.10, 0.26, segments=32)
 
 def hull():
-    # Girona 500 envelope, 1.5 × 1.0 × 1.0 m, centred on the vehicle frame.
-    return Mesh().box((-0.75, -0.5, -0.5), (0.75, 0.5, 0.5))
+    # Girona 500 envelope, 1.5 × 1.0 × 1.0 m, centred on its centre of gravity (0, 0, 0.05) of the
+    # vehicle frame. Its underside is then 5 cm above the arm's shoulder hub (the arm base hangs at
+    # z = -0.55); centred on the frame origin it would graze the hub, which made every collision
+    # check of the shoulder against the hull a near-contact.
+    return Mesh().box((-0.75, -0.5, -0.45), (0.75, 0.5, 0.55))
 
 def main():
     os.makedirs(os.path.join(ROOT, "meshes"), exist_ok=True)

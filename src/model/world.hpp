@@ -22,6 +22,7 @@ struct World {
   ArmModel arm;
   std::optional<SlewPlanarIk> analyticIk;  // when the arm has the ARM5E shape
   TriangleMesh panelMesh, valveMesh, connectorMesh, socketMesh, vehicleMesh;
+  std::vector<TriangleMesh> obstacleMeshes;  // one per spec.panel.obstacles entry, in its own frame
 
   const TaskSpec& task(Task t) const { return t == Task::Valve ? spec.tasks.valve : spec.tasks.hotstab; }
   // Poses as the world file states them (the truth at rest; the robot estimates its own).

@@ -67,11 +67,33 @@ void readHotStab(YamlMap m, HotStabSpec& h, Locations& where) {
   if (h.detentTravel >= h.insertionLength) throw m.error("detent_travel", "must be shorter than insertion_length");
 }
 
+template <class F>
+void readList(YamlMap& parent, const std::string& key, F&& readEntry);
+
+// Obstacles: a list of {name, mesh, pose}; the names label collisions, so they must be unique.
+void readObstacles(YamlMap& m, PanelSpec& p, Locations& where) {
+  readList(m, "obstacles", [&](YamlMap& e) {
+    ObstacleSpec o;
+    e.require("name");
+    e.require("mesh");
+    e.read("name", o.name);
+    e.read("pose", o.pMx);
+    readMesh(e, "mesh", o.mesh, where);
+    static const char* builtIn[] = {"panel", "valve", "hotstab_connector", "hotstab_socket", "vehicle"};
+    for (const char* name : builtIn)
+      if (o.name == name) throw e.error("name", "'" + o.name + "' names a built-in body; choose another");
+    for (const auto& other : p.obstacles)
+      if (other.name == o.name) throw e.error("name", "'" + o.name + "' is used by an earlier obstacle");
+    p.obstacles.push_back(o);
+  });
+}
+
 void readPanel(YamlMap m, PanelSpec& p, Locations& where) {
   m.read("pose", p.wMp);
   readMesh(m, "mesh", p.mesh, where);
   readValve(m.map("valve"), p.valve, where);
   readHotStab(m.map("hotstab"), p.hotstab, where);
+  readObstacles(m, p, where);
   m.finish();
 }
 
@@ -395,6 +417,10 @@ std::shared_ptr<const World> compile(WorldSpec spec, const Locations& where) {
   world->connectorMesh = located(where, "panel.hotstab.connector_mesh", [&] { return loadMesh(spec.panel.hotstab.connectorMesh); });
   world->socketMesh = located(where, "panel.hotstab.socket_mesh", [&] { return loadMesh(spec.panel.hotstab.socketMesh); });
   world->vehicleMesh = located(where, "vehicle.mesh", [&] { return loadMesh(spec.vehicle.mesh); });
+  for (std::size_t i = 0; i < spec.panel.obstacles.size(); ++i) {
+    const std::string key = "panel.obstacles." + std::to_string(i) + ".mesh";
+    world->obstacleMeshes.push_back(located(where, key, [&] { return loadMesh(spec.panel.obstacles[i].mesh); }));
+  }
   world->spec = std::move(spec);
   return world;
 }

@@ -44,12 +44,21 @@ struct HotStabSpec {
   double detentTravel = 0.01;     // m over which the detent acts, before the seat
 };
 
+// A fixed obstacle on the panel (a protective bar, a neighbouring device): geometry only, for
+// collision checking and planning.
+struct ObstacleSpec {
+  std::string name;
+  core::Pose pMx = core::Pose::Identity();  // the obstacle's frame on the panel
+  MeshRef mesh;                             // in the obstacle frame
+};
+
 struct PanelSpec {
   // wMp: the centre of the panel's front face; z out of the face toward the vehicle, y up.
   core::Pose wMp = core::makePose({1.07, 0.05, -0.9}, {1.5707963267948966, 0.0, -1.5707963267948966});
   MeshRef mesh;  // the board, in the panel frame
   ValveSpec valve;
   HotStabSpec hotstab;
+  std::vector<ObstacleSpec> obstacles;  // none by default
 };
 
 enum class BaseMode { Fixed, Docked };
