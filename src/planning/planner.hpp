@@ -1,0 +1,72 @@
+#pragma once
+// Planning a motion of the arm: the entry points of the planning layer, free of OMPL types.
+//
+//   plan(problem, planner, options)   any PlanningProblem with any planner of a planner set
+//   planApproach(model, request)      the mission's call: from the joints the robot believes it
+//                                     has to a task waypoint, in the scene as it believes it is
+//
+// A call is a function of its inputs and seed: it runs inside an OmplSession (ompl_session.hpp),
+// which seeds OMPL and keeps other threads' planning out until the path is simplified. With a
+// planner that stops at its first solution (RRTConnect, RRT, KPIECE1, BKPIECE1, LBKPIECE1, EST,
+// SBL, STRIDE, LazyPRM) the same seed gives the same path; the anytime planners use their whole
+// time limit and so depend on the clock. Every solution is simplified (OMPL's PathSimplifier
+// until it stops improving) and then verified continuously (motion.hpp): a path with a contact
+// between the discrete checks is returned with status Unverified, never as solved.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "planning/planner_registry.hpp"
+#include "planning/problem.hpp"
+
+namespace panelsim::planning {
+
+enum class PlanStatus {
+  Solved,
+  InvalidStart,  // the start state is in contact
+  NoGoal,        // the waypoint is unknown, out of reach, or every IK solution collides
+  NotFound,      // no path within the time limit
+  Unverified,    // a path was found but the continuous check found a contact on it
+};
+const char* planStatusName(PlanStatus status);  // "solved", "invalid start", ...
+
+struct PlanOptions {
+  double timeLimit = 1.0;  // s of planning, wall clock (a PlannerTerminationCondition, no thread)
+  std::uint64_t seed = 1;
+  bool simplify = true;
+  bool verify = true;            // the continuous check of the final path
+  bool measureClearance = true;  // clearance along the path (FCL distances at the resolution)
+};
+
+struct PlanResult {
+  PlanStatus status = PlanStatus::NotFound;
+  std::string message;                   // why, when not solved
+  std::vector<model::JointVector> path;  // start … goal (simplified); empty unless a path was found
+  double jaw = 0.0;                      // held along the path
+  double length = 0.0;                   // joint-space length (rad, Euclidean)
+  double clearance = 0.0;                // m: the smallest distance along the path, at the resolution
+  std::string closestPair;               // where that distance is
+  double planSeconds = 0.0, simplifySeconds = 0.0, verifySeconds = 0.0;
+  bool solved() const { return status == PlanStatus::Solved; }
+};
+
+PlanResult plan(const PlanningProblem& problem, const PlannerSpec& planner, const PlanOptions& options = {});
+
+// What the mission asks for an approach (its `--approach planned`).
+struct ApproachRequest {
+  model::Task task = model::Task::Valve;
+  std::string waypoint = "pre_manipulation";
+  model::JointVector start;  // the arm's joints, as the robot believes them
+  double jaw = 0.0;          // the jaw opening to hold (rad)
+  core::Pose bMo = core::Pose::Identity();  // the task object, as the robot estimates it (bMc · cMo)
+  std::uint64_t seed = 1;    // the trial's seed
+  std::string planner = "RRTConnect";
+  double timeLimit = 1.0;    // s
+};
+
+// Places the environment from bMo (ScenePose::fromObjectEstimate), makes the approach problem and
+// plans it. `model` is built once per world and shared (CollisionModel is immutable).
+PlanResult planApproach(const std::shared_ptr<const CollisionModel>& model, const ApproachRequest& request);
+
+}  // namespace panelsim::planning
