@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "core/error.hpp"
+#include "planning/mesh_queries.hpp"
 
 namespace panelsim::planning {
 
@@ -115,34 +116,6 @@ void Scene::broadphase(const ArmPoses& poses, PairList& out) const {
     if (boxesOverlap(poses, pairs_[i])) out.index[out.count++] = static_cast<std::uint16_t>(i);
 }
 
-namespace {
-
-// Möller–Trumbore: does the ray from `origin` along `dir` cross the triangle (a, b, c) ahead of it?
-bool rayHitsTriangle(const core::Vec3& origin, const core::Vec3& dir, const core::Vec3& a, const core::Vec3& b, const core::Vec3& c) {
-  const core::Vec3 e1 = b - a, e2 = c - a;
-  const core::Vec3 h = dir.cross(e2);
-  const double det = e1.dot(h);
-  if (std::abs(det) < 1e-15) return false;
-  const core::Vec3 s = origin - a;
-  const double u = s.dot(h) / det;
-  if (u < 0.0 || u > 1.0) return false;
-  const core::Vec3 qv = s.cross(e1);
-  const double v = dir.dot(qv) / det;
-  if (v < 0.0 || u + v > 1.0) return false;
-  return e2.dot(qv) / det > 0.0;
-}
-
-// Parity of a ray's crossings: inside a closed mesh when odd. The direction is skewed so that it
-// does not run along the edges and faces of the project's axis-aligned shapes.
-bool insideMesh(const model::TriangleMesh& mesh, const core::Vec3& point) {
-  const core::Vec3 dir = core::Vec3(0.5773, 0.5791, 0.5756).normalized();
-  int crossings = 0;
-  for (const auto& t : mesh.triangles)
-    crossings += rayHitsTriangle(point, dir, mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]) ? 1 : 0;
-  return crossings % 2 == 1;
-}
-
-}  // namespace
 
 // A body wholly inside a closed obstacle touches none of its triangles. Its box then lies inside
 // the obstacle's box, which is rare, so the ray test runs only then.
@@ -195,30 +168,24 @@ double Scene::pairDistance(const ArmPoses& poses, const BodyPair& p) const {
   return std::max(d, 0.0);
 }
 
+double Scene::penetrationDepth(const ArmPoses& poses, const BodyPair& p) const {
+  const model::TriangleMesh& a = model_->armBodies()[p.arm].shape.mesh;
+  const model::TriangleMesh& b = otherShape(p).mesh;
+  const core::Pose bMa = otherPose(poses, p).inverse() * poses.bMl[p.arm];
+  return std::max(deepestVertexInside(a, bMa, b), deepestVertexInside(b, bMa.inverse(), a));
+}
+
 std::optional<Contact> Scene::deepestContact(const model::JointVector& q, double jaw) const {
   ArmPoses poses;
   armPoses(q, jaw, poses);
   PairList candidates;
   broadphase(poses, candidates);
-  fcl::CollisionRequestd request(1000, true);  // every contact, with its penetration depth
   std::optional<Contact> deepest;
   for (int k = 0; k < candidates.count; ++k) {
     const BodyPair& p = pairs_[candidates.index[k]];
-    fcl::CollisionResultd result;
-    fcl::collide(model_->armBodies()[p.arm].shape.geometry.get(), poses.bMl[p.arm], otherShape(p).geometry.get(), otherPose(poses, p), request,
-                 result);
-    double depth = -1.0;
-    if (result.isCollision()) {
-      depth = 0.0;
-      for (std::size_t c = 0; c < result.numContacts(); ++c) depth = std::max(depth, result.getContact(c).penetration_depth);
-    } else if (insideClosedObstacle(poses, p)) {
-      // Wholly inside: at least as deep as its distance to the obstacle's surface.
-      const fcl::DistanceRequestd dr;
-      fcl::DistanceResultd res;
-      depth = fcl::distance(model_->armBodies()[p.arm].shape.geometry.get(), poses.bMl[p.arm], otherShape(p).geometry.get(),
-                            otherPose(poses, p), dr, res);
-    }
-    if (depth >= 0.0 && (!deepest || depth > deepest->depth)) deepest = Contact{p, model_->pairName(p), depth};
+    if (!pairInContact(poses, p)) continue;
+    const double depth = penetrationDepth(poses, p);
+    if (!deepest || depth > deepest->depth) deepest = Contact{p, model_->pairName(p), depth};
   }
   return deepest;
 }

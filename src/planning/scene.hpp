@@ -64,7 +64,11 @@ struct PairList {
 struct Contact {
   BodyPair pair;
   std::string pairName;  // "part3–panel"
-  double depth = 0.0;    // m: the deepest penetration FCL reports among the pair's contacts
+  // m: how deep the deepest vertex of either body lies inside the other (mesh_queries.hpp). FCL's
+  // own contact depths are per triangle pair and meaningless for long thin triangles (the valve's
+  // T-bar touched by a jaw reported 8 cm, the bar's length). 0 when the bodies cross edge to edge
+  // with no vertex inside.
+  double depth = 0.0;
 };
 
 // The closest pair at one configuration.
@@ -102,6 +106,7 @@ class Scene {
   double pairDistance(const ArmPoses& poses, const BodyPair& p) const;
   double pairBoxDistance(const ArmPoses& poses, const BodyPair& p) const;
   bool pairInContact(const ArmPoses& poses, const BodyPair& p) const;
+  double penetrationDepth(const ArmPoses& poses, const BodyPair& p) const;
 
  private:
   const core::Pose& otherPose(const ArmPoses& poses, const BodyPair& p) const;
