@@ -256,6 +256,14 @@ def hotstab_socket():
     # The receptacle: a housing with a bore (Ø 34 mm for the Ø 30 mm probe) from the face at 10 cm.
     return Mesh().tube(0.017, 0.045, 0.10, 0.26, segments=32)
 
+def protective_bar():
+    # A guard rail for worlds/tank_obstacle.yaml: a bar 40 cm long (Ø 30 mm) along x, on two
+    # standoffs (Ø 20 mm) reaching back 20 cm along -z to the panel face it is bolted to.
+    m = Mesh().rod((-0.2, 0, 0), (0.2, 0, 0), 0.015)
+    for x in (-0.19, 0.19):
+        m.rod((x, 0, 0), (x, 0, -0.2), 0.01)
+    return m
+
 def hull():
     # Girona 500 envelope, 1.5 × 1.0 × 1.0 m, centred on its centre of gravity (0, 0, 0.05) of the
     # vehicle frame. Its underside is then 5 cm above the arm's shoulder hub (the arm base hangs at
@@ -275,6 +283,7 @@ def main():
     hotstab_connector().write("hotstab_connector.obj", "hot-stab connector, seated, in its object frame")
     hotstab_socket().write("hotstab_socket.obj", "hot-stab receptacle housing, in the hot-stab object frame")
     hull().write("girona500_hull.obj", "Girona 500 hull envelope, in the vehicle frame")
+    protective_bar().write("protective_bar.obj", "protective bar on standoffs, in its own frame (worlds/tank_obstacle.yaml)")
 
 if __name__ == "__main__":
     main()

@@ -27,6 +27,7 @@
 #include <ompl/geometric/planners/stride/STRIDE.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <functional>
 #include <utility>
@@ -81,6 +82,12 @@ std::vector<std::string> split(const std::string& text, char separator) {
   return out;
 }
 
+std::string shortNumber(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", x);
+  return buffer;
+}
+
 bool parseNumber(const std::string& text, double& out) {
   if (text.empty()) return false;
   char* end = nullptr;
@@ -101,7 +108,7 @@ void checkRange(const std::string& range, const std::string& value, const std::f
   double lo = 0.0, hi = 0.0, x = 0.0;
   if (bounds.size() < 2 || !parseNumber(bounds.front(), lo) || !parseNumber(bounds.back(), hi)) return;
   if (!parseNumber(value, x)) throw error("expected a number, got '" + value + "'");
-  if (x < lo || x > hi) throw error("must be within [" + core::formatNumber(lo) + ", " + core::formatNumber(hi) + "] (the range the planner declares), got " + value);
+  if (x < lo || x > hi) throw error("must be within [" + shortNumber(lo) + ", " + shortNumber(hi) + "] (the range the planner declares), got " + value);
 }
 
 void applyParam(ob::Planner& planner, const PlannerSpec& spec, const PlannerParam& p) {

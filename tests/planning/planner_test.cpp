@@ -1,0 +1,139 @@
+#include "planning/planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <thread>
+
+#include "model/kinematics.hpp"
+#include "planning/support.hpp"
+
+using namespace panelsim;
+
+namespace {
+
+planning::PlanningProblem valveApproach(const std::shared_ptr<const planning::CollisionModel>& model) {
+  const auto& w = model->world();
+  const planning::Scene scene(model, planning::ScenePose::fromWorld(w));
+  auto a = planning::approachProblem(scene, model::Task::Valve, "pre_manipulation", w.initialArmPosture(model::Task::Valve), 0.0,
+                                     w.bMo(model::Task::Valve));
+  return *a.problem;
+}
+
+const std::shared_ptr<const planning::CollisionModel>& obstacleModel() {
+  static const auto m = std::make_shared<const planning::CollisionModel>(test::loadShippedWorld("tank_obstacle.yaml"));
+  return m;
+}
+
+planning::PlanResult planWith(const planning::PlanningProblem& p, const std::string& type, std::uint64_t seed) {
+  planning::PlanOptions o;
+  o.seed = seed;
+  o.timeLimit = 1.0;
+  o.measureClearance = false;
+  return planning::plan(p, planning::plannerOfType(type), o);
+}
+
+bool samePath(const planning::PlanResult& a, const planning::PlanResult& b) {
+  if (a.path.size() != b.path.size()) return false;
+  for (std::size_t i = 0; i < a.path.size(); ++i)
+    if ((a.path[i] - b.path[i]).norm() > 0.0) return false;
+  return true;
+}
+
+}  // namespace
+
+TEST(Planner, EveryRegisteredPlannerSolvesTheEasyApproach) {
+  const auto problem = valveApproach(test::tankModel());
+  for (const std::string& type : planning::plannerTypes()) {
+    planning::PlanOptions o;
+    o.timeLimit = 0.3;
+    o.measureClearance = false;
+    const auto r = planning::plan(problem, planning::plannerOfType(type), o);
+    EXPECT_TRUE(r.solved()) << type << ": " << r.message;
+    EXPECT_LE(r.planSeconds, o.timeLimit + 0.1) << type;
+    ASSERT_FALSE(r.path.empty()) << type;
+    EXPECT_EQ((r.path.front() - problem.start).norm(), 0.0) << type;
+    EXPECT_LT((r.path.back() - problem.goals.front()).norm(), 1e-9) << type;
+  }
+}
+
+TEST(Planner, TheBarForcesADetourThatIsVerified) {
+  const auto problem = valveApproach(obstacleModel());
+  const planning::ArmState a{problem.start, 0.0}, b{problem.goals.front(), 0.0};
+  ASSERT_TRUE(planning::firstContactDiscrete(*problem.scene, a, b).has_value()) << "the straight way must be blocked";
+  const auto r = planWith(problem, "RRTConnect", 1);
+  ASSERT_TRUE(r.solved()) << r.message;
+  EXPECT_GE(r.path.size(), 3u);
+  EXPECT_GT(r.length, (b.q - a.q).norm());
+  std::vector<planning::ArmState> states;
+  for (const auto& q : r.path) states.push_back({q, 0.0});
+  EXPECT_FALSE(planning::verifyPath(*problem.scene, states).has_value());
+}
+
+TEST(Planner, TheSameSeedGivesTheSamePath) {
+  const auto problem = valveApproach(obstacleModel());
+  for (const char* type : {"RRTConnect", "KPIECE1", "RRT"}) {
+    const auto first = planWith(problem, type, 42);
+    ASSERT_TRUE(first.solved()) << type;
+    EXPECT_TRUE(samePath(first, planWith(problem, type, 42))) << type;
+  }
+  int distinct = 0;
+  const auto reference = planWith(problem, "RRTConnect", 1);
+  for (std::uint64_t seed = 2; seed <= 6; ++seed) distinct += samePath(reference, planWith(problem, "RRTConnect", seed)) ? 0 : 1;
+  EXPECT_GE(distinct, 3) << "different seeds should explore differently";
+}
+
+TEST(Planner, ConcurrentPlanningDoesNotLeakSeeds) {
+  // Two threads planning at once, each with its own seed, get what they get alone.
+  const auto problem = valveApproach(obstacleModel());
+  const auto aloneA = planWith(problem, "RRTConnect", 7);
+  const auto aloneB = planWith(problem, "KPIECE1", 8);
+  bool allSame = true;
+  std::thread ta([&] {
+    for (int k = 0; k < 10; ++k) allSame = allSame && samePath(aloneA, planWith(problem, "RRTConnect", 7));
+  });
+  bool allSameB = true;
+  std::thread tb([&] {
+    for (int k = 0; k < 10; ++k) allSameB = allSameB && samePath(aloneB, planWith(problem, "KPIECE1", 8));
+  });
+  ta.join();
+  tb.join();
+  EXPECT_TRUE(allSame);
+  EXPECT_TRUE(allSameB);
+}
+
+TEST(Planner, ApproachesPlanOnTheBelievedObjectPose) {
+  const auto& w = test::tankModel()->world();
+  planning::ApproachRequest request;
+  request.task = model::Task::Valve;
+  request.start = w.initialArmPosture(model::Task::Valve);
+  request.bMo = w.bMo(model::Task::Valve);
+  request.bMo.translation() += core::Vec3(0.0, 0.02, -0.01);  // the estimate is 2.2 cm off the truth
+  const auto r = planning::planApproach(test::tankModel(), request);
+  ASSERT_TRUE(r.solved()) << r.message;
+  const core::Vec3 believed = request.bMo * core::Vec3(0.0, 0.0, -0.07);
+  EXPECT_LT((model::tipPose(w.arm, r.path.back()).translation() - believed).norm(), 1e-9);
+  EXPECT_GT(r.clearance, 0.0);
+  EXPECT_FALSE(r.closestPair.empty());
+
+  planning::ApproachRequest unknown = request;
+  unknown.waypoint = "grasp";
+  const auto u = planning::planApproach(test::tankModel(), unknown);
+  EXPECT_EQ(u.status, planning::PlanStatus::NoGoal);
+  EXPECT_NE(u.message.find("has no waypoint 'grasp' (it has: pre_manipulation, manipulation)"), std::string::npos) << u.message;
+
+  planning::ApproachRequest folded = request;
+  folded.start[2] = 3.0;  // past the elbow limit, folded into itself
+  EXPECT_EQ(planning::planApproach(test::tankModel(), folded).status, planning::PlanStatus::InvalidStart);
+}
+
+TEST(Planner, LaterWaypointsStartWhereThePreviousLegEnded) {
+  const planning::Scene scene = test::tankScene();
+  const auto& w = scene.model().world();
+  const auto first = planning::legStart(scene, model::Task::HotStab, "pre_manipulation", w.bMo(model::Task::HotStab));
+  ASSERT_TRUE(first.has_value());
+  EXPECT_EQ((*first - w.initialArmPosture(model::Task::HotStab)).norm(), 0.0);
+  const auto second = planning::legStart(scene, model::Task::HotStab, "manipulation", w.bMo(model::Task::HotStab));
+  ASSERT_TRUE(second.has_value());
+  const core::Vec3 pre = w.waypointInBase(model::Task::HotStab, -0.07);
+  EXPECT_LT((model::tipPose(w.arm, *second).translation() - pre).norm(), 1e-9);
+}
