@@ -32,6 +32,8 @@ target_include_directories(panelsim_bullet SYSTEM INTERFACE ${BULLET_ROOT_DIR}/$
 target_compile_definitions(panelsim_bullet INTERFACE BT_USE_DOUBLE_PRECISION)
 target_link_libraries(panelsim_bullet INTERFACE BulletDynamics-float64 BulletCollision-float64 LinearMath-float64)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d aruco)
+find_package(fcl 0.7 REQUIRED)
+find_package(ompl 1.5 REQUIRED)  # its config adds Boost serialization/filesystem/system and libode
 
 include(cmake/Layers.cmake)
 
@@ -44,7 +46,8 @@ panelsim_layer(physics  LAYERS model LIBS panelsim_bullet)
 panelsim_layer(sensing  LAYERS model LIBS ${OpenCV_LIBS})
 target_include_directories(panelsim_sensing SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 panelsim_layer(control  LAYERS model)
-panelsim_layer(planning LAYERS model)
+panelsim_layer(planning LAYERS model LIBS fcl ${OMPL_LIBRARIES})
+target_include_directories(panelsim_planning SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
 panelsim_layer(sim      LAYERS physics sensing)
 panelsim_layer(mission  LAYERS control planning sim)
 panelsim_layer(study    LAYERS mission LIBS nlohmann_json::nlohmann_json)
