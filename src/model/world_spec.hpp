@@ -326,6 +326,8 @@ struct TasksSpec {
 struct RefereeSpec {
   double valveTolerance = 0.1;        // rad: "open" within this of the range, "closed" within this of 0
   double jointLimitTolerance = 0.01;  // rad past a limit before it counts as exceeded
+};
+
 // Parameters of the physics engine and of the physical models that the sections above do not
 // name (src/physics uses them; worlds/README.md documents them).
 struct PhysicsSpec {
