@@ -11,6 +11,8 @@ struct ExitStatus {
 
 void addInfoCommand(CLI::App& app);
 void addMergeCommand(CLI::App& app);
+void addRunCommand(CLI::App& app);
+void addStudyCommand(CLI::App& app);
 void addReportCommand(CLI::App& app);
 
 }  // namespace panelsim::cli

@@ -14,7 +14,9 @@ int main(int argc, char** argv) {
       "panelsim"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "panelsim 0.1.0");
+  panelsim::cli::addRunCommand(app);
   panelsim::cli::addInfoCommand(app);
+  panelsim::cli::addStudyCommand(app);
   panelsim::cli::addMergeCommand(app);
   panelsim::cli::addReportCommand(app);
   try {

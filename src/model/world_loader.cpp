@@ -362,6 +362,9 @@ void readController(YamlMap m, ControllerSpec& c, Locations& where) {
   where[m.keyPath("preferred_posture")] = m.location("preferred_posture");
   m.read("preferred_posture", c.preferredPosture);
   m.read("visual_kinematic_controller", c.visualKinematicController);
+  m.readChoice<ApproachMode>("approach", c.approach, {{"planned", ApproachMode::Planned}, {"direct", ApproachMode::Direct}});
+  m.read("planner", c.planner);
+  m.read("planning_time", c.planningTime, Bound::positive());
   m.readChoice<ValveStopMode>("valve_stop", c.valveStop, {{"current", ValveStopMode::Current}, {"position", ValveStopMode::Position}});
   m.read("wrist_velocity", c.wristVelocity, Bound::positive());
   m.read("right_limit", c.rightLimit);

@@ -285,6 +285,10 @@ struct VisionSpec {
 
 enum class ValveStopMode { Current, Position };
 
+// How the arm gets from its initial posture to the pre-manipulation waypoint: along an OMPL path
+// planned on the robot's estimate of the scene, or by the Cartesian servo straight there.
+enum class ApproachMode { Planned, Direct };
+
 struct ControllerSpec {
   double cartesianGain = 0.5;      // 1/s on the translation error
   double waypointTolerance = 0.02; // m
@@ -293,6 +297,9 @@ struct ControllerSpec {
   double damping = 0.02;           // of the pseudo-inverse
   std::vector<double> preferredPosture{0.0, 0.78, 0.78, 1.57};
   bool visualKinematicController = true;
+  ApproachMode approach = ApproachMode::Planned;
+  std::string planner = "RRTConnect";  // for planned approaches (planners/default.yaml names)
+  double planningTime = 1.0;           // s of planning per approach
   // Valve turning (UJI's grasping code).
   ValveStopMode valveStop = ValveStopMode::Current;
   double wristVelocity = 0.7;     // rad/s

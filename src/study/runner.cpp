@@ -37,7 +37,7 @@ struct Child {
   TrialRow row;
   try {
     const auto world = model::loadWorld(spec.world, dataDir, sample.overrides);
-    row = rowFromResult(index, seed, sample.values, trial(*world, spec.tasks, seed, spec.timeLimit));
+    row = rowFromResult(index, seed, sample.values, trial(world, spec.tasks, seed, spec.timeLimit));
   } catch (const std::exception& e) {
     row.index = index;
     row.seed = seed;

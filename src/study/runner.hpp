@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -17,8 +18,8 @@ namespace panelsim::study {
 
 // Runs one trial of the given world (factors applied) and tasks, seeded, within a simulated-time
 // limit. It may throw: the runner records the message.
-using TrialFunction =
-    std::function<mission::TrialResult(const model::World& world, const std::vector<model::Task>& tasks, std::uint64_t seed, double timeLimit)>;
+using TrialFunction = std::function<mission::TrialResult(std::shared_ptr<const model::World> world, const std::vector<model::Task>& tasks,
+                                                         std::uint64_t seed, double timeLimit)>;
 
 struct RunOptions {
   int threads = 1;

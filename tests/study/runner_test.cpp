@@ -65,7 +65,7 @@ TEST(Runner, TheSameRowsForOneThreadTwoThreadsAndThreeShards) {
 TEST(Runner, ATrialThatThrowsOrCrashesIsARowAndTheStudyGoesOn) {
   const study::StudySpec spec = smallStudy("crash", 6);
   const auto out = spec.file.parent_path() / "out";
-  const study::TrialFunction trial = [](const model::World& w, const std::vector<model::Task>& t, std::uint64_t seed, double limit) {
+  const study::TrialFunction trial = [](std::shared_ptr<const model::World> w, const std::vector<model::Task>& t, std::uint64_t seed, double limit) {
     if (seed == study::trialSeed(3, 1)) throw std::runtime_error("physics diverged: NaN in the arm state");
     if (seed == study::trialSeed(3, 4)) ::abort();
     return test::standInTrial(w, t, seed, limit);
@@ -85,7 +85,7 @@ TEST(Runner, ATrialThatThrowsOrCrashesIsARowAndTheStudyGoesOn) {
 TEST(Runner, ResumeAfterKillLosesAndDuplicatesNothing) {
   const study::StudySpec spec = smallStudy("resume", 10);
   const auto out = spec.file.parent_path() / "out";
-  const study::TrialFunction slow = [](const model::World& w, const std::vector<model::Task>& t, std::uint64_t seed, double limit) {
+  const study::TrialFunction slow = [](std::shared_ptr<const model::World> w, const std::vector<model::Task>& t, std::uint64_t seed, double limit) {
     std::this_thread::sleep_for(std::chrono::milliseconds(150));
     return test::standInTrial(w, t, seed, limit);
   };

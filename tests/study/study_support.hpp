@@ -3,6 +3,7 @@
 // without the intervention (which has tests of its own), on a function of the seed and factors.
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <string>
 
 #include "mission/trial_result.hpp"
@@ -27,13 +28,14 @@ inline std::filesystem::path writeStudy(const std::filesystem::path& dir, const 
 
 // Succeeds unless the valve's breakaway torque is above 0.8 or the seed says otherwise; its
 // numbers depend on the world and the seed only, like a real trial's.
-inline mission::TrialResult standInTrial(const model::World& world, const std::vector<model::Task>& tasks, std::uint64_t seed, double) {
+inline mission::TrialResult standInTrial(std::shared_ptr<const model::World> world, const std::vector<model::Task>& tasks, std::uint64_t seed,
+                                         double) {
   mission::TrialResult r;
   r.seed = seed;
   for (const model::Task task : tasks) {
     mission::TaskOutcome t;
     t.task = model::taskName(task);
-    t.success = world.spec.panel.valve.breakawayTorque <= 0.8 && seed % 5 != 0;
+    t.success = world->spec.panel.valve.breakawayTorque <= 0.8 && seed % 5 != 0;
     if (!t.success) {
       t.failedPhase = "turn_right";
       t.reason = "valve did not open, wrist current 1.4 A, limit reached";

@@ -1,0 +1,241 @@
+#include "mission/executive.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "model/kinematics.hpp"
+
+namespace panelsim::mission {
+namespace {
+
+std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0) {
+  char buffer[200];
+  std::snprintf(buffer, sizeof buffer, fmt, a, b, c);
+  return buffer;
+}
+
+// Joint-space P motion toward q*, the fastest joint at most vmax (the direction kept).
+model::JointVector jointStep(const model::JointVector& q, const model::JointVector& target, double gain, double vmax) {
+  model::JointVector qdot = gain * (target - q);
+  const double fastest = qdot.cwiseAbs().maxCoeff();
+  if (fastest > vmax) qdot *= vmax / fastest;
+  return qdot;
+}
+
+constexpr double kJointGain = 2.0;         // 1/s, joint-space motions
+constexpr double kPathTolerance = 0.03;    // rad: close enough to a path point to head for the next
+constexpr double kPostureTolerance = 0.01; // rad: a posture is reached
+constexpr double kStall = 0.001;           // m of progress per second below which a push has stalled
+
+}  // namespace
+
+Executive::Executive(sim::RobotPort& port, RobotController& robot, const model::World& world, double timeLimit,
+                     std::function<void(const PhaseRecord&)> onPhase)
+    : port_(port), robot_(robot), world_(world), timeLimit_(timeLimit), onPhase_(std::move(onPhase)) {
+  robot_.update(port_.measurements());
+  wristHold_ = robot_.joints()[world_.arm.dof() - 1];
+  gripper_ = 0.0;
+}
+
+void Executive::beginTask(model::Task task) {
+  task_ = task;
+  taskStart_ = phases_.size();
+  wristHold_ = robot_.joints()[world_.arm.dof() - 1];
+}
+
+const PhaseRecord* Executive::failure() const {
+  for (std::size_t i = taskStart_; i < phases_.size(); ++i)
+    if (!phases_[i].ok) return &phases_[i];
+  return nullptr;
+}
+
+bool Executive::begin(const std::string& phase) {
+  phase_ = phase;
+  phases_.push_back({taskName(), phase, port_.time(), port_.time(), true, ""});
+  return true;
+}
+
+bool Executive::end(bool ok, const std::string& reason) {
+  PhaseRecord& p = phases_.back();
+  p.end = port_.time();
+  p.ok = ok;
+  p.reason = reason;
+  if (onPhase_) onPhase_(p);
+  if (!ok) tick(model::JointVector::Zero(world_.arm.dof()));  // stop the arm
+  return ok;
+}
+
+bool Executive::recordInstant(const std::string& phase, bool ok, const std::string& reason) {
+  begin(phase);
+  return end(ok, reason);
+}
+
+bool Executive::timedOut(double start, double timeout, std::string& reason) const {
+  if (port_.time() >= timeLimit_) {
+    reason = format("the trial's simulated-time limit (%.0f s) passed", timeLimit_);
+    return true;
+  }
+  if (port_.time() - start >= timeout) {
+    reason = format("not done within %.0f s", timeout);
+    return true;
+  }
+  return false;
+}
+
+void Executive::tick(const model::JointVector& qdot) {
+  model::Commands c;
+  c.jointVelocity = qdot;
+  c.gripper = gripper_;
+  port_.command(c);
+  port_.report({taskName(), phase_, robot_.joints(), c});
+  port_.tick();
+  robot_.update(port_.measurements());
+}
+
+core::Vec3 Executive::waypoint(const std::string& name) const {
+  return bMo_ * core::Vec3(0.0, 0.0, world_.task(task_).waypointOffset(name));
+}
+
+bool Executive::initialiseVisualController() {
+  begin("initialise");
+  const double start = port_.time();
+  std::string why;
+  while (!robot_.vkc().initialise(port_.measurements())) {
+    if (timedOut(start, 2.0, why)) return end(false, "the gripper marker was not seen to calibrate bMc (" + why + ")");
+    tick(model::JointVector::Zero(world_.arm.dof()));
+  }
+  return end(true);
+}
+
+bool Executive::locateObject(double seconds) {
+  begin("locate_object");
+  robot_.objects().start(task_);
+  port_.setObjectDetection(true);
+  const double start = port_.time();
+  double first = -1.0, last = -1.0;
+  core::Vec3 sum = core::Vec3::Zero();
+  Eigen::Vector4d quaternions = Eigen::Vector4d::Zero();
+  int n = 0;
+  std::string why;
+  while (first < 0.0 || port_.time() - first < seconds || n < 3) {
+    if (timedOut(start, seconds + 5.0, why)) {
+      return end(false, n ? "too few sightings of the object marker (" + std::to_string(n) + ")" : "the object marker was not seen (" + why + ")");
+    }
+    tick(model::JointVector::Zero(world_.arm.dof()));
+    const auto& e = robot_.objects().estimate();
+    if (!e || e->time == last) continue;
+    last = e->time;
+    if (first < 0.0) first = e->time;
+    // The mean of the estimates: positions averaged, rotations by their sign-aligned quaternions.
+    sum += e->bMo.translation();
+    Eigen::Quaterniond q(e->bMo.linear());
+    if (n && q.coeffs().dot(quaternions) < 0) q.coeffs() *= -1.0;
+    quaternions += q.coeffs();
+    ++n;
+  }
+  bMo_ = core::poseFromRt(Eigen::Quaterniond(quaternions.normalized()).toRotationMatrix(), sum / n);
+  return end(true);
+}
+
+void Executive::stopObjectService() {
+  begin("stop_object_service");
+  robot_.objects().stop();
+  port_.setObjectDetection(false);
+  end(true);
+}
+
+bool Executive::reachWaypoint(const std::string& phase, const std::string& name, double tolerance, bool stallExit) {
+  begin(phase);
+  const core::Vec3 target = waypoint(name);
+  const double start = port_.time();
+  double best = INFINITY, bestTime = start;
+  std::string why;
+  while (true) {
+    const double distance = (target - robot_.endEffector()).norm();
+    if (distance < best - kStall) {
+      best = distance;
+      bestTime = port_.time();
+    }
+    const bool stalled = stallExit && distance < world_.spec.controller.waypointTolerance && port_.time() - bestTime > 1.0;
+    if (distance < tolerance || stalled) {
+      port_.waypointReached(taskName(), name, robot_.endEffector());
+      return end(true);
+    }
+    if (timedOut(start, world_.spec.controller.waypointTimeout, why)) {
+      return end(false, format("still %.1f cm away (believed): ", 100.0 * distance) + why);
+    }
+    tick(robot_.cartesian().step(robot_.joints(), target, wristHold_).qdot);
+  }
+}
+
+bool Executive::followPath(const std::string& phase, const std::vector<model::JointVector>& path) {
+  begin(phase);
+  const double start = port_.time();
+  std::string why;
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    const double tolerance = k + 1 == path.size() ? kPostureTolerance : kPathTolerance;
+    while ((path[k] - robot_.joints()).cwiseAbs().maxCoeff() > tolerance) {
+      if (timedOut(start, 2.0 * world_.spec.controller.waypointTimeout, why)) {
+        return end(false, "path point " + std::to_string(k) + " of " + std::to_string(path.size() - 1) + ": " + why);
+      }
+      tick(jointStep(robot_.joints(), path[k], kJointGain, world_.spec.controller.maxJointVelocity));
+    }
+  }
+  wristHold_ = path.back()[world_.arm.dof() - 1];
+  return end(true);
+}
+
+bool Executive::moveToPosture(const std::string& phase, const model::JointVector& q) {
+  return followPath(phase, {robot_.joints(), q});
+}
+
+bool Executive::moveGripper(const std::string& phase, double command) {
+  begin(phase);
+  gripper_ = command;
+  const core::Vec3 hold = robot_.endEffector();
+  const double start = port_.time();
+  double reference = robot_.jaw(), referenceTime = start;
+  std::string why;
+  // Done when the jaw has settled: open, closed, or stopped on what it holds.
+  while (true) {
+    tick(robot_.cartesian().step(robot_.joints(), hold, wristHold_).qdot);
+    if (std::abs(robot_.jaw() - reference) > 0.002) {
+      reference = robot_.jaw();
+      referenceTime = port_.time();
+    } else if (port_.time() - referenceTime >= 0.3 && port_.time() - start >= 0.3) {
+      return end(true);
+    }
+    if (timedOut(start, 5.0, why)) return end(false, "the jaw did not settle: " + why);
+  }
+}
+
+bool Executive::turnWrist(const std::string& phase, double velocity, bool byCurrent, double stopAngle, double limitAngle) {
+  begin(phase);
+  const int wrist = world_.arm.dof() - 1;
+  const core::Vec3 hold = robot_.endEffector();
+  const double start = port_.time();
+  const double threshold = world_.spec.controller.currentThreshold;
+  const double timeout = std::abs(limitAngle - robot_.joints()[wrist]) / std::abs(velocity) + 5.0;
+  const auto past = [&](double angle) { return velocity > 0 ? robot_.joints()[wrist] >= angle : robot_.joints()[wrist] <= angle; };
+  int above = 0;
+  std::string why;
+  while (true) {
+    // Three ticks in a row over the threshold, after the start-up transient, count as the stop.
+    above = std::abs(port_.measurements().currents[wrist]) > threshold ? above + 1 : 0;
+    const bool done = byCurrent ? (above >= 3 && port_.time() - start > 0.2) : past(stopAngle);
+    if (done) {
+      wristHold_ = robot_.joints()[wrist];
+      return end(true);
+    }
+    if (past(limitAngle)) {
+      wristHold_ = robot_.joints()[wrist];
+      return end(false, format("the wrist reached its limit (%.2f rad) before the current passed %.2f A", limitAngle, threshold));
+    }
+    if (timedOut(start, timeout, why)) return end(false, why);
+    model::JointVector qdot = robot_.cartesian().step(robot_.joints(), hold, robot_.joints()[wrist]).qdot;
+    qdot[wrist] = velocity;
+    tick(qdot);
+  }
+}
+
+}  // namespace panelsim::mission

@@ -1,0 +1,76 @@
+#pragma once
+// The steps the procedures are made of, each a named phase with a start, an end and an outcome.
+// A step ticks the robot until its goal is met or its timeout passes; every tick it reads the
+// measurements, updates the robot's control stack, commands the arm and reports its telemetry.
+// A failed step ends its task (the procedures stop at the first failure, as the flow chart does).
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mission/robot_controller.hpp"
+#include "mission/trial_result.hpp"
+#include "sim/robot_port.hpp"
+
+namespace panelsim::mission {
+
+class Executive {
+ public:
+  // `onPhase` (optional) hears of every phase as it ends: progress for the user.
+  Executive(sim::RobotPort& port, RobotController& robot, const model::World& world, double timeLimit,
+            std::function<void(const PhaseRecord&)> onPhase = {});
+
+  void beginTask(model::Task task);
+  const std::vector<PhaseRecord>& phases() const { return phases_; }
+  // The first failed phase of the current task, if any.
+  const PhaseRecord* failure() const;
+
+  // --- steps ---
+  // Waits for a detection of the gripper marker and calibrates bMc with it.
+  bool initialiseVisualController();
+  // Starts the object service and averages its estimates over `seconds` of frames: bMo.
+  bool locateObject(double seconds);
+  void stopObjectService();
+  // A step that takes no simulated time (planning runs between ticks): recorded as a phase.
+  bool recordInstant(const std::string& phase, bool ok, const std::string& reason = "");
+  // The Cartesian servo to a waypoint of the task (its offset along the believed object z).
+  // `stallExit`: also done when, within the normal tolerance, the end-effector stops advancing
+  // (pushing the connector home against its seat).
+  bool reachWaypoint(const std::string& phase, const std::string& waypoint, double tolerance, bool stallExit = false);
+  // Joint-space motion through a path of believed joints (an OMPL approach), then done.
+  bool followPath(const std::string& phase, const std::vector<model::JointVector>& path);
+  // Joint-space motion to a posture (the next task's initial posture).
+  bool moveToPosture(const std::string& phase, const model::JointVector& q);
+  // Commands the gripper (0 closed … 1 open) and waits until the jaw stops moving.
+  bool moveGripper(const std::string& phase, double command);
+  // Turns the wrist at `velocity` until the wrist current passes the threshold (current mode) or
+  // the wrist has turned to `stopAngle` (position mode), holding the end-effector in place.
+  // Reaching `limitAngle` first is a failure.
+  bool turnWrist(const std::string& phase, double velocity, bool byCurrent, double stopAngle, double limitAngle);
+
+  const core::Pose& believedObject() const { return bMo_; }
+  std::string taskName() const { return model::taskName(task_); }
+
+ private:
+  // Ticks once with the given joint velocities and gripper command.
+  void tick(const model::JointVector& qdot);
+  bool begin(const std::string& phase);
+  bool end(bool ok, const std::string& reason = "");
+  bool timedOut(double start, double timeout, std::string& reason) const;
+  core::Vec3 waypoint(const std::string& name) const;
+
+  sim::RobotPort& port_;
+  RobotController& robot_;
+  const model::World& world_;
+  double timeLimit_;
+  std::function<void(const PhaseRecord&)> onPhase_;
+  model::Task task_ = model::Task::Valve;
+  std::string phase_;
+  double gripper_ = 0.0;   // the gripper command held between steps
+  double wristHold_ = 0.0; // the wrist angle the Cartesian servo holds
+  core::Pose bMo_ = core::Pose::Identity();
+  std::vector<PhaseRecord> phases_;
+  std::size_t taskStart_ = 0;
+};
+
+}  // namespace panelsim::mission

@@ -1,0 +1,47 @@
+#include "mission/intervention.hpp"
+
+#include "mission/procedures.hpp"
+#include "sim/simulation.hpp"
+
+namespace panelsim::mission {
+
+Intervention runIntervention(std::shared_ptr<const model::World> world, const std::vector<model::Task>& tasks, std::uint64_t seed,
+                             const InterventionOptions& options) {
+  Intervention out;
+  out.result.seed = seed;
+  if (tasks.empty()) return out;
+  sim::Simulation sim(world, seed, options.record);
+  sim.placeArm(tasks.front());
+  RobotController robot(world);
+  Executive executive(sim, robot, *world, options.timeLimit, options.onPhase);
+  // The collision geometry is built only when an approach is planned.
+  std::shared_ptr<const planning::CollisionModel> collisions;
+  if (world->spec.controller.approach == model::ApproachMode::Planned) collisions = std::make_shared<planning::CollisionModel>(world);
+  ProcedureContext context{executive, robot, *world, collisions, seed};
+  for (std::size_t i = 0; i < tasks.size(); ++i) {
+    const model::Task task = tasks[i];
+    const double start = sim.time();
+    sim.beginTask(task);
+    const bool completed = runProcedure(task, i == 0, context);
+    const sim::Verdict verdict = sim.endTask(task);
+    TaskOutcome outcome;
+    outcome.task = model::taskName(task);
+    outcome.duration = sim.time() - start;
+    outcome.success = completed && verdict.success;
+    if (const PhaseRecord* failed = executive.failure()) {
+      outcome.failedPhase = failed->name;
+      outcome.reason = failed->reason;
+    } else if (!verdict.success) {
+      outcome.failedPhase = "referee";
+      outcome.reason = verdict.reason;
+    }
+    out.result.tasks.push_back(outcome);
+  }
+  out.result.phases = executive.phases();
+  out.result.waypointErrors = sim.referee().waypointErrors();
+  out.result.simulatedTime = sim.time();
+  if (options.record) out.timeseries = sim.timeseries();
+  return out;
+}
+
+}  // namespace panelsim::mission

@@ -1,0 +1,81 @@
+#include "mission/procedures.hpp"
+
+#include "planning/planner.hpp"
+
+namespace panelsim::mission {
+namespace {
+
+// The gripper opening the jaws need for the object, and the time to average the object's pose.
+constexpr double kLocateSeconds = 1.0;
+
+bool approach(model::Task task, ProcedureContext& c) {
+  Executive& x = c.executive;
+  const model::ControllerSpec& spec = c.world.spec.controller;
+  const double tolerance = spec.waypointTolerance;
+  if (spec.approach == model::ApproachMode::Planned) {
+    planning::ApproachRequest request;
+    request.task = task;
+    request.waypoint = "pre_manipulation";
+    request.start = c.robot.joints();
+    request.jaw = c.robot.jaw();
+    request.bMo = x.believedObject();
+    request.seed = c.seed;
+    request.planner = spec.planner;
+    request.timeLimit = spec.planningTime;
+    const planning::PlanResult plan = planning::planApproach(c.collisions, request);
+    if (!x.recordInstant("plan_approach", plan.solved(), plan.solved() ? "" : planning::planStatusName(plan.status) + std::string(": ") + plan.message)) {
+      return false;
+    }
+    if (!x.followPath("approach_path", plan.path)) return false;
+  }
+  return x.reachWaypoint("reach_pre_manipulation", "pre_manipulation", tolerance);
+}
+
+bool valve(ProcedureContext& c) {
+  Executive& x = c.executive;
+  const model::ControllerSpec& spec = c.world.spec.controller;
+  const double tolerance = spec.waypointTolerance;
+  const int wrist = c.world.arm.dof() - 1;
+  if (!x.moveGripper("open_gripper", spec.valveGripper)) return false;
+  x.stopObjectService();
+  if (!x.reachWaypoint("reach_manipulation", "manipulation", tolerance)) return false;
+  const double start = c.robot.joints()[wrist];
+  const bool byCurrent = spec.valveStop == model::ValveStopMode::Current;
+  const double range = c.world.spec.panel.valve.range;
+  if (!x.turnWrist("turn_right", spec.wristVelocity, byCurrent, start + range, spec.rightLimit)) return false;
+  if (!x.turnWrist("turn_left", -spec.wristVelocity, byCurrent, start, spec.leftLimit)) return false;
+  return x.reachWaypoint("back_to_pre_manipulation", "pre_manipulation", tolerance);
+}
+
+bool hotstab(ProcedureContext& c) {
+  Executive& x = c.executive;
+  const model::ControllerSpec& spec = c.world.spec.controller;
+  const double tolerance = spec.waypointTolerance;
+  if (!x.moveGripper("open_gripper", spec.hotstabGripper)) return false;
+  x.stopObjectService();
+  if (!x.reachWaypoint("reach_manipulation", "manipulation", tolerance)) return false;
+  if (!x.moveGripper("close_gripper", 0.0)) return false;
+  if (!x.reachWaypoint("unplug", "unplug", tolerance)) return false;
+  // Plug 1 cm deeper than the grasp to push the connector past its detent: done when it stalls
+  // against the seat.
+  if (!x.reachWaypoint("plug", "plug", 0.5 * tolerance, true)) return false;
+  if (!x.moveGripper("release", 1.0)) return false;
+  return x.reachWaypoint("back_to_pre_manipulation", "pre_manipulation", tolerance);
+}
+
+}  // namespace
+
+bool runProcedure(model::Task task, bool firstTask, ProcedureContext& c) {
+  Executive& x = c.executive;
+  x.beginTask(task);
+  if (firstTask) {
+    if (!x.initialiseVisualController()) return false;
+  } else if (!x.moveToPosture("move_to_initial_posture", c.world.initialArmPosture(task))) {
+    return false;
+  }
+  if (!x.locateObject(kLocateSeconds)) return false;
+  if (!approach(task, c)) return false;
+  return task == model::Task::Valve ? valve(c) : hotstab(c);
+}
+
+}  // namespace panelsim::mission

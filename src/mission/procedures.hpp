@@ -1,0 +1,31 @@
+#pragma once
+// The paper's flow chart (../shared/FACTS.md), one procedure per task:
+//
+//   both:    [initialise the visual kinematic controller, first task only]
+//            [move to the task's initial posture, later tasks]
+//            locate_object → (plan_approach → approach_path →) reach_pre_manipulation →
+//            open_gripper → stop_object_service → reach_manipulation → ...
+//   valve:   ... turn_right → turn_left → back_to_pre_manipulation
+//   hotstab: ... close_gripper → unplug → plug → release → back_to_pre_manipulation
+//
+// Turning stops at the wrist current threshold (controller.valve_stop: current) or after the
+// valve's range (position, as the paper did in simulation).
+#include <memory>
+
+#include "mission/executive.hpp"
+#include "planning/collision_model.hpp"
+
+namespace panelsim::mission {
+
+struct ProcedureContext {
+  Executive& executive;
+  RobotController& robot;
+  const model::World& world;
+  std::shared_ptr<const planning::CollisionModel> collisions;  // for planned approaches
+  std::uint64_t seed;
+};
+
+// Runs one task's procedure; false at the first failed phase (recorded in the executive).
+bool runProcedure(model::Task task, bool firstTask, ProcedureContext& context);
+
+}  // namespace panelsim::mission

@@ -1,0 +1,17 @@
+#pragma once
+// Sensing's occlusion question answered with the physics layer's Bullet ray tests.
+#include "physics/physics_world.hpp"
+#include "sensing/visibility.hpp"
+
+namespace panelsim::sim {
+
+class PhysicsVisibility : public sensing::Visibility {
+ public:
+  explicit PhysicsVisibility(const physics::PhysicsWorld& physics) : physics_(physics) {}
+  bool blocked(const core::Vec3& from_w, const core::Vec3& to_w) const override { return physics_.rayBlocked(from_w, to_w); }
+
+ private:
+  const physics::PhysicsWorld& physics_;
+};
+
+}  // namespace panelsim::sim
