@@ -326,7 +326,6 @@ void readPhysics(YamlMap m, PhysicsSpec& p) {
   m.read("gripper_gain", p.gripperGain, Bound::positive());
   m.read("grasp_min_torque", p.graspMinTorque, Bound::nonNegative());
   m.read("grasp_max_force", p.graspMaxForce, Bound::positive());
-  m.read("grasp_release", p.graspRelease, Bound::positive());
   m.read("capture_radius", p.captureRadius, Bound::positive());
   m.read("capture_angle", p.captureAngle, Bound{0.0, M_PI / 2, true});
   m.finish();

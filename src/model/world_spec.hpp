@@ -254,8 +254,7 @@ struct PhysicsSpec {
   double linkDragCoefficient = 1.0;  // current drag on arm links and devices (bounding-box areas)
   double gripperGain = 10.0;         // 1/s: jaw velocity = gain × (target − opening), capped
   double graspMinTorque = 0.3;       // N·m the jaw motor must press closed with to hold an object
-  double graspMaxForce = 300.0;      // N (and N·m): beyond this a held object slips in the jaws
-  double graspRelease = 0.03;        // rad the jaws must open beyond their grip to let go
+  double graspMaxForce = 1000.0;     // N (and N·m): beyond this a held object gives in the jaws
   double captureRadius = 0.005;      // m: how far off the socket axis the probe tip may enter
   double captureAngle = 0.08726646259971647;  // rad (5°): how far off the axis it may be tilted
 };

@@ -39,22 +39,8 @@ bool Grasp::jawTouches(const btCollisionObject* jaw, const Object& object) const
 void Grasp::update() {
   const double jaw = arm_.jaw();
   if (constraint_) {
-    if (jaw > grippedAt_ + physics_.graspRelease) {
-      release();
-      return;
-    }
-    // Slip: a hold that ran at its bound is re-made where the object now sits in the jaws.
-    bool saturated = false;
-    for (int row = 0; row < constraint_->getNumRows(); ++row) {
-      saturated = saturated || std::abs(constraint_->getAppliedImpulse(row)) >= 0.999 * constraint_->getMaxAppliedImpulse();
-    }
-    if (saturated) {
-      const Object* object = heldObject_;  // points into objects_, which never changes after setup
-      const double grippedAt = grippedAt_;
-      release();
-      hold(*object);
-      grippedAt_ = grippedAt;
-    }
+    // The grip lasts while the jaws squeeze: commanded open, they let go.
+    if (arm_.jawTarget() > jaw + kClosing) release();
     return;
   }
   // Closing force: the gripper is commanded closed from where it is, and its motor presses.
@@ -64,7 +50,6 @@ void Grasp::update() {
   for (const Object& object : objects_) {
     if (jawTouches(jaw1, object) && jawTouches(jaw2, object)) {
       hold(object);
-      grippedAt_ = jaw;
       return;
     }
   }
@@ -83,7 +68,6 @@ void Grasp::hold(const Object& object) {
   constraint_->setMaxAppliedImpulse(physics_.graspMaxForce * dt_);
   dynamics_.addMultiBodyConstraint(constraint_.get());
   held_ = object.target;
-  heldObject_ = &object;
 }
 
 void Grasp::release() {
@@ -91,7 +75,6 @@ void Grasp::release() {
   dynamics_.removeMultiBodyConstraint(constraint_.get());
   constraint_.reset();
   held_ = model::GraspTarget::None;
-  heldObject_ = nullptr;
 }
 
 }  // namespace panelsim::physics

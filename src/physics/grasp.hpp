@@ -1,11 +1,11 @@
 #pragma once
 // Grasping. When both jaws touch an object inside its grasp zone while the gripper is commanded
-// to close and its motor presses closed (at least physics.grasp_min_torque), the object is held: a fixed constraint is made
-// between the palm and the object at their relative pose of that moment, bounded by
-// physics.grasp_max_force (beyond it the object slips in the jaws and is held where it slipped
-// to). It is released when the jaws open physics.grasp_release beyond the opening they gripped
-// at. The jaws keep their contacts with the held object, so they stay where they closed on it;
-// jaws that close on nothing close fully.
+// to close and its motor presses closed (at least physics.grasp_min_torque), the object is held:
+// a fixed constraint is made between the palm and the object at their relative pose of that
+// moment, bounded by physics.grasp_max_force (beyond it the object gives in the jaws, and springs
+// back when the load drops). It is released as soon as the gripper is commanded to open from
+// where the jaws are: the grip lasts only while they squeeze. The jaws keep their contacts with
+// the held object, so they stay where they closed on it; jaws that close on nothing close fully.
 #include <memory>
 #include <vector>
 
@@ -26,7 +26,7 @@ class Grasp {
 
   // An object the jaws may hold; `zone` is in its object frame.
   void addObject(model::GraspTarget target, DeviceBody& device, const Eigen::AlignedBox3d& zone);
-  // After each step: makes, slips or releases the hold.
+  // After each step: makes or releases the hold.
   void update();
   model::GraspTarget held() const { return held_; }
 
@@ -46,8 +46,6 @@ class Grasp {
   double dt_;
   std::vector<Object> objects_;
   model::GraspTarget held_ = model::GraspTarget::None;
-  const Object* heldObject_ = nullptr;
-  double grippedAt_ = 0.0;  // jaw opening when the hold was made
   std::unique_ptr<btMultiBodyFixedConstraint> constraint_;
 };
 

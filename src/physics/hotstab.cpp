@@ -9,7 +9,7 @@ namespace panelsim::physics {
 
 namespace {
 constexpr int kAxis = 2;                 // the 6-DOF constraint's translation along z
-constexpr double kSeatTolerance = 5e-4;  // m: within this of the stop it counts as seated
+constexpr double kSeatTolerance = 2e-3;  // m: within this of the stop it counts as seated (home)
 constexpr double kMouthWindow = 0.01;    // m before the mouth where the probe can be captured
 }  // namespace
 
