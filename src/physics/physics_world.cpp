@@ -272,6 +272,7 @@ bool PhysicsWorld::rayBlocked(const core::Vec3& wFrom, const core::Vec3& wTo, co
     }
   };
   Ray ray(toBt(wFrom), toBt(wTo));
+  ray.m_collisionFilterGroup = ~0;  // a sight line meets every group, whatever their contact masks
   for (const std::string& name : ignore) {
     const auto it = scene_->linkObjects.find(name);
     if (it == scene_->linkObjects.end()) throw std::invalid_argument("PhysicsWorld::rayBlocked: no body named '" + name + "'");
