@@ -154,9 +154,11 @@ VehicleArm::VehicleArm(const model::World& world, btMultiBodyDynamicsWorld& dyna
     constraints_.push_back(std::move(c));
     return constraints_.back().get();
   };
+  // Limit constraints are owned here but in the world only near their limits (updateLimits).
   const auto addLimits = [&](int k, const model::Joint& joint) {
     if (std::isfinite(joint.lower) && std::isfinite(joint.upper) && joint.type != model::JointType::Continuous) {
-      addConstraint(std::make_unique<btMultiBodyJointLimitConstraint>(body_.get(), k, joint.lower, joint.upper));
+      limits_.push_back({std::make_unique<btMultiBodyJointLimitConstraint>(body_.get(), k, joint.lower, joint.upper), k,
+                         joint.lower, joint.upper, false});
     }
   };
   for (int i = 0; i < arm.dof(); ++i) {
@@ -198,6 +200,8 @@ VehicleArm::VehicleArm(const model::World& world, btMultiBodyDynamicsWorld& dyna
 
 VehicleArm::~VehicleArm() {
   for (auto& c : constraints_) dynamics_.removeMultiBodyConstraint(c.get());
+  for (auto& l : limits_)
+    if (l.active) dynamics_.removeMultiBodyConstraint(l.constraint.get());
   for (auto& c : colliders_)
     if (c) dynamics_.removeCollisionObject(c.get());
   if (baseCollider_) dynamics_.removeCollisionObject(baseCollider_.get());
@@ -225,6 +229,21 @@ void VehicleArm::place(const core::Pose& wMa, const model::JointVector& q, doubl
   }
   jawTarget_ = jaw;
   refresh();
+  body_->updateCollisionObjectWorldTransforms(scratchRotations_, scratchOrigins_);
+  updateLimits();
+}
+
+void VehicleArm::updateLimits() {
+  // A joint more than this from both limits cannot reach one within a step at any speed the
+  // motors or a collision give it (Bullet caps joint speeds at 100 rad/s).
+  const double margin = 100.0 * dt_ + 0.02;
+  for (auto& l : limits_) {
+    const double q = body_->getJointPos(l.link);
+    const bool near = q < l.lower + margin || q > l.upper - margin;
+    if (near && !l.active) dynamics_.addMultiBodyConstraint(l.constraint.get());
+    if (!near && l.active) dynamics_.removeMultiBodyConstraint(l.constraint.get());
+    l.active = near;
+  }
 }
 
 void VehicleArm::moveFixedBase(const core::Pose& wMa) {
@@ -277,11 +296,11 @@ void VehicleArm::applyLoads(const core::Vec3& water, const Wrench& baseLoad) {
 void VehicleArm::update() {
   stepped_ = true;
   refresh();
+  updateLimits();
 }
 
 void VehicleArm::refresh() {
   body_->forwardKinematics(scratchRotations_, scratchOrigins_);
-  body_->updateCollisionObjectWorldTransforms(scratchRotations_, scratchOrigins_);
   // Link velocities by the usual recursion from the base (com velocities, world frame).
   const core::Vec3 baseVelocity = toEigen(body_->getBaseVel());
   const core::Vec3 baseOmega = toEigen(body_->getBaseOmega());

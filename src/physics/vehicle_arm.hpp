@@ -5,7 +5,8 @@
 //   - a URDF link on a fixed joint is merged into the body it hangs from (its mass, inertia and
 //     shapes); links fixed to the vehicle belong to the base (their mass is the vehicle's);
 //   - each arm joint is driven by a velocity motor whose impulse is bounded by arm.torque_limit,
-//     and held within its URDF limits by a limit constraint; the jaw opening likewise, with
+//     and held within its URDF limits by a limit constraint (in the world only when the joint is
+//     near a limit: rows cost time); the jaw opening likewise, with
 //     arm.jaw_torque_limit; a mimic joint follows its source through a gear constraint;
 //   - the motor torque of each joint is what the joint's current sensor measures.
 // Base mass = vehicle mass + added mass (isotropic, linear axes); its inertia the vehicle's.
@@ -84,6 +85,7 @@ class VehicleArm {
  private:
   core::Pose bodyPose(int body) const;  // world pose of a body's Bullet frame (its com frame)
   void refresh();                       // link poses and velocities from the joint state
+  void updateLimits();                  // puts in the world the limit constraints of joints near a limit
 
   const model::World& world_;
   btMultiBodyDynamicsWorld& dynamics_;
@@ -92,6 +94,13 @@ class VehicleArm {
   std::unique_ptr<btMultiBodyLinkCollider> baseCollider_;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders_;  // per multibody link (may be null)
   std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints_;  // owned: motors, limits, gears
+  struct Limit {
+    std::unique_ptr<btMultiBodyJointLimitConstraint> constraint;
+    int link;
+    double lower, upper;
+    bool active;
+  };
+  std::vector<Limit> limits_;
   std::vector<btMultiBodyJointMotor*> armMotors_;
   btMultiBodyJointMotor* jawMotor_ = nullptr;
   std::vector<int> armBodies_;      // multibody link of each arm joint

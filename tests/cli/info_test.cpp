@@ -80,7 +80,15 @@ INSTANTIATE_TEST_SUITE_P(
         BadWorld{"table_order", "perturbation:\n  table:\n    - {t: 1, values: [0,0,0,0,0,0]}\n    - {t: 0.5, values: [0,0,0,0,0,0]}\n",
                  ":4: perturbation.table.1.t: times must increase"},
         BadWorld{"sinusoid_axis", "perturbation:\n  sinusoids:\n    - {axis: w, amplitude: 1}\n",
-                 ":3: perturbation.sinusoids.0.axis: 'w' is not one of"}),
+                 ":3: perturbation.sinusoids.0.axis: 'w' is not one of"},
+        BadWorld{"wrench_on_fixed", "perturbation:\n  sinusoids:\n    - {axis: x, amplitude: 10}\n",
+                 ":2: perturbation.sinusoids: a wrench cannot move a fixed vehicle"},
+        BadWorld{"stem_inertia", "panel:\n  valve:\n    stem_inertia: 1e-5\n",
+                 ":3: panel.valve.stem_inertia: the valve's stem_inertia must be at least"},
+        BadWorld{"grasp_zone", "panel:\n  hotstab:\n    grasp_zone: {min: [0, 0, 0], max: [0.01, 0.01, 0]}\n",
+                 ":3: panel.hotstab.grasp_zone.max: must exceed min on every axis"},
+        BadWorld{"physics_key", "physics:\n  solver_iteration: 5\n", ":2: physics.solver_iteration: unknown key (did you mean 'solver_iterations'?)"},
+        BadWorld{"jaw_open", "arm:\n  jaw_open: 2.0\n", ":2: arm.jaw_open: must not exceed the gripper joint's upper limit"}),
     [](const ::testing::TestParamInfo<BadWorld>& info) { return std::string(info.param.name); });
 
 TEST(Info, AMissingWorldFileIsBadInput) {
