@@ -194,7 +194,7 @@ void PhysicsWorld::stepOnce() {
     base += Wrench{trim, (wMa.linear() * s.trimPoint).cross(trim)};
   }
   s.arm->applyLoads(water, base);
-  s.valve->beforeStep(s.dt, water, density, s.valveTorque);
+  s.valve->beforeStep(water, density, s.valveTorque);
   s.hotstab->beforeStep(water, density, s.connectorForce);
 
   s.dynamics.stepSimulation(s.dt, 0, s.dt);

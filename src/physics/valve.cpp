@@ -38,7 +38,7 @@ Valve::~Valve() {
   dynamics_.removeRigidBody(&device_.body());
 }
 
-void Valve::beforeStep(double /*dt*/, const core::Vec3& water, double waterDensity, double externalTorque) {
+void Valve::beforeStep(const core::Vec3& water, double waterDensity, double externalTorque) {
   joint_->setMaxMotorForce(kStem, spec_.breakawayTorque + spec_.viscousFriction * std::abs(velocity()));
   const core::Vec3 axis = wMo().linear().col(2);
   device_.applyLoads(water, waterDensity, physics_, core::Vec3::Zero(), externalTorque * axis);

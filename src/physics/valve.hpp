@@ -25,7 +25,7 @@ class Valve {
 
   // Before each step: the friction bound for this step, net weight, drag and an external torque
   // about the stem (N·m, positive opening; for tests of the friction itself).
-  void beforeStep(double dt, const core::Vec3& water, double waterDensity, double externalTorque);
+  void beforeStep(const core::Vec3& water, double waterDensity, double externalTorque);
   double angle() const;     // rad from closed
   double velocity() const;  // rad/s, positive opening
   core::Pose wMo() const { return device_.wMo(); }

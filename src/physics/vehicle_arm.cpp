@@ -259,7 +259,6 @@ void VehicleArm::setTargets(const model::JointVector& qdot, double jawTarget) {
 }
 
 void VehicleArm::setMotorsEnabled(bool enabled) {
-  motorsEnabled_ = enabled;
   for (int i = 0; i < world_.arm.dof(); ++i) {
     armMotors_[i]->setMaxAppliedImpulse(enabled ? world_.spec.arm.torqueLimit[i] * dt_ : 0.0);
   }

@@ -117,7 +117,6 @@ class VehicleArm {
   btAlignedObjectArray<btVector3> scratchOrigins_;
   core::Pose baseMa_ = core::Pose::Identity();  // vehicle frame in the base's com frame
   double jawTarget_ = 0.0;
-  bool motorsEnabled_ = true;
   bool stepped_ = false;
 };
 
