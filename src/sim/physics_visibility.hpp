@@ -8,7 +8,9 @@ namespace panelsim::sim {
 class PhysicsVisibility : public sensing::Visibility {
  public:
   explicit PhysicsVisibility(const physics::PhysicsWorld& physics) : physics_(physics) {}
-  bool blocked(const core::Vec3& from_w, const core::Vec3& to_w) const override { return physics_.rayBlocked(from_w, to_w); }
+  // The arm camera sits inside the hull's bounding box: rays start there, so the vehicle is not an
+  // occluder of its own cameras.
+  bool blocked(const core::Vec3& from_w, const core::Vec3& to_w) const override { return physics_.rayBlocked(from_w, to_w, {"vehicle"}); }
 
  private:
   const physics::PhysicsWorld& physics_;
