@@ -158,7 +158,7 @@ def arm_links():
     # Jaws: hinged at x = ∓0.04 on the palm; closed (opening 0) they meet on the centre line.
     links["part4_jaw1"] = Mesh().box((0.0, -0.03, 0.0), (0.04, 0.03, 0.105))
     m = Mesh().box((-0.04, -0.03, 0.0), (0.0, 0.03, 0.105))
-    m.box((0.0, -0.035, 0.01), (0.006, 0.035, 0.11))                        # plate for the gripper marker
+    m.box((0.0, -0.05, 0.01), (0.006, 0.05, 0.11))                          # 100 mm plate: 80 mm marker, 10 mm quiet zone
     links["part4_jaw2"] = m
     return links
 

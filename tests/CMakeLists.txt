@@ -22,6 +22,16 @@ foreach(layer core model physics sensing control planning sim mission study)
   panelsim_layer_tests(${layer})
 endforeach()
 
+# The visual kinematic controller fed by the sensing layer's detections: two layers that no layer
+# links together (the sim clock will), so their test has a binary of its own. No Bullet.
+file(GLOB vision_loop_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/vision_loop/*_test.cpp)
+add_executable(test_vision_loop ${vision_loop_sources})
+target_link_libraries(test_vision_loop PRIVATE panelsim_sensing panelsim_control GTest::gtest GTest::gtest_main)
+target_include_directories(test_vision_loop PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(test_vision_loop PRIVATE PANELSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+panelsim_warnings(test_vision_loop)
+gtest_discover_tests(test_vision_loop DISCOVERY_TIMEOUT 60)
+
 # The CLI is tested on the built binary.
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
 add_executable(test_cli ${cli_sources})

@@ -272,6 +272,7 @@ void readVision(YamlMap m, VisionSpec& v) {
   m.read("pixel_noise", v.pixelNoise, Bound::nonNegative());
   m.read("pixel_noise_per_blur", v.pixelNoisePerBlur, Bound::nonNegative());
   m.read("pixel_noise_near_limit", v.pixelNoiseNearLimit, Bound::nonNegative());
+  m.read("size_noise_near_limit", v.sizeNoiseNearLimit, Bound::nonNegative());
   m.read("corner_bias", v.cornerBias, Bound::range(-3.0, 3.0));
   m.read("corner_bias_per_blur", v.cornerBiasPerBlur, Bound::range(-3.0, 3.0));
   m.read("min_marker_pixels", v.minMarkerPixels, Bound::nonNegative());

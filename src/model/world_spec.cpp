@@ -30,7 +30,8 @@ WorldSpec defaultWorldSpec(const std::filesystem::path& dataDir) {
   gripper.name = "gripper";
   gripper.attachedTo = "part4_jaw2";
   gripper.pose = core::makePose({0.0065, 0.0, 0.06}, {0.0, 1.5707963267948966, 0.0});
-  gripper.size = 0.05;
+  gripper.size = 0.08;  // on a 100 mm plate (quiet zone 10 mm): the largest the issue allows;
+                        // a 50 mm marker errs by 5 cm at 1 m (tests/vision_loop)
   gripper.id = 0;
   w.markers.push_back(gripper);
   // Object markers sit on plates beside each device, tilted 45° up toward the down-looking camera.

@@ -226,9 +226,10 @@ struct DetectorSpec {
   CornerRefinement refinement = CornerRefinement::Subpix;
   int subpixWindow = 2;                 // px; OpenCV's default 5 overshoots on small markers
   // Adaptive-threshold windows tried (px, odd): OpenCV's defaults 3 to 23 by 10 cost three
-  // passes, and the 3 px one mostly finds noise; one 15 px window finds markers of 12 px and up.
-  int thresholdWindowMin = 15;
-  int thresholdWindowMax = 15;
+  // passes and the 3 px one mostly finds noise. One 25 px window finds 4x4 markers from the
+  // detection limit (~15 px) to ~100 px; 15 px misses an 80 mm marker at 0.7 m (its 8 px modules).
+  int thresholdWindowMin = 25;
+  int thresholdWindowMax = 25;
   int thresholdWindowStep = 10;
   double maxReprojectionError = 1.5;    // px (RMS over the corners): worse detections are dropped
   double maxViewAngle = 1.3089969389957472;  // rad (75°) between the marker normal and the view
@@ -240,16 +241,19 @@ struct DetectorSpec {
 
 struct VisionSpec {
   VisionMode mode = VisionMode::Corners;
-  // corners mode: each projected corner moves toward the marker centre by
-  //   cornerBias + cornerBiasPerBlur · σ  px
-  // plus a Gaussian draw of pixelNoiseNearLimit · (minMarkerPixels / side)⁴ px shared by the four
-  // (side: the square root of the marker's image area: the apparent size wavers near the limit),
-  // and gains Gaussian noise of pixelNoise + pixelNoisePerBlur · σ px per coordinate, σ being the
-  // image blur at the marker's range (forward scatter and defocus). The defaults are what detection
-  // of rendered images shows with the default detector (tests/sensing/corner_model_test.cpp).
+  // corners mode: with σ the image blur at the marker's range (forward scatter and defocus) and
+  // f = (minMarkerPixels / side)⁴ (side: the square root of the marker's image area; f grows as the
+  // marker nears the detection limit), each projected corner
+  //  - moves toward the marker centre by cornerBias + cornerBiasPerBlur · σ px, plus a Gaussian
+  //    draw of sizeNoiseNearLimit · f px shared by the four (the apparent size wavers),
+  //  - gains Gaussian noise of pixelNoise + pixelNoisePerBlur · σ + pixelNoiseNearLimit · f px per
+  //    coordinate.
+  // The defaults are what detection of rendered images shows with the default detector and water
+  // (tests/sensing/corner_model_test.cpp compares the two modes' pose errors).
   double pixelNoise = 0.12;
   double pixelNoisePerBlur = 0.05;
-  double pixelNoiseNearLimit = 0.4;
+  double pixelNoiseNearLimit = 0.1;
+  double sizeNoiseNearLimit = 0.4;
   double cornerBias = 0.1;
   double cornerBiasPerBlur = 0.25;
   // corners mode: a marker whose image covers fewer than this² px is not detected. Image mode's

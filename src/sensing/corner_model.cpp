@@ -51,10 +51,11 @@ CornerSet CornerModel::corners(const model::TrueState& state, const Visibility* 
     MarkerCorners out;
     const cv::Point2d centre = 0.25 * (px[0] + px[1] + px[2] + px[3]);
     const double blur = optics_.blurSigma(cMm.translation().norm());
-    const double sigma = vision_.pixelNoise + vision_.pixelNoisePerBlur * blur;
+    const double nearLimit = std::pow(vision_.minMarkerPixels / side, 4);
+    const double sigma = vision_.pixelNoise + vision_.pixelNoisePerBlur * blur + vision_.pixelNoiseNearLimit * nearLimit;
     // Near the detection limit the marker's apparent size wavers: one draw for all four corners.
-    const double scaleNoise = vision_.pixelNoiseNearLimit * std::pow(vision_.minMarkerPixels / side, 4);
-    const double bias = vision_.cornerBias + vision_.cornerBiasPerBlur * blur + (noise ? noise->normal(0.0, scaleNoise) : 0.0);
+    const double sizeNoise = vision_.sizeNoiseNearLimit * nearLimit;
+    const double bias = vision_.cornerBias + vision_.cornerBiasPerBlur * blur + (noise ? noise->normal(0.0, sizeNoise) : 0.0);
     for (int k = 0; k < 4; ++k) {
       cv::Point2d p = px[k];
       if (noise) {

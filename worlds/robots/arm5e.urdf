@@ -137,9 +137,9 @@
   </joint>
   <link name="part4_jaw2">
     <inertial>
-      <origin xyz="-0.0167142857143 0 0.0535714285714" rpy="0 0 0"/>
+      <origin xyz="-0.0155769230769 0 0.0539423076923" rpy="0 0 0"/>
       <mass value="0.45"/>
-      <inertia ixx="0.000553010204082" ixy="0" ixz="-9.50510204082e-06" iyy="0.000491816326531" iyz="0" izz="0.000222734693878"/>
+      <inertia ixx="0.000591131194527" ixy="0" ixz="-1.2057137574e-05" iyy="0.000495673724112" iyz="0" izz="0.000266850221893"/>
     </inertial>
     <visual>
       <geometry><mesh filename="../../meshes/arm5e_part4_jaw2.obj"/></geometry>
