@@ -10,3 +10,5 @@ current:
     heading: {mean: 1.2, sigma: 0.15, mu: 0.1, min: 0.6, max: 1.8}
   harmonics:
     - {amplitude: 0.05, period: 40.0, heading: 0.0}
+vision:
+  water: {turbidity: 2.5}

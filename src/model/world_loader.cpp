@@ -310,6 +310,7 @@ void readVision(YamlMap m, VisionSpec& v) {
   d.read("max_reprojection_error", v.detector.maxReprojectionError, Bound::positive());
   d.read("max_view_angle", v.detector.maxViewAngle, Bound{0.0, M_PI / 2});
   d.read("ambiguity_ratio", v.detector.ambiguityRatio, Bound::range(1.0, 1e6));
+  d.read("ambiguity_margin", v.detector.ambiguityMargin, Bound::nonNegative());
   d.read("continuity_timeout", v.detector.continuityTimeout, Bound::nonNegative());
   d.finish();
   m.finish();

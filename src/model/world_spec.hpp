@@ -234,8 +234,10 @@ struct DetectorSpec {
   double maxReprojectionError = 1.5;    // px (RMS over the corners): worse detections are dropped
   double maxViewAngle = 1.3089969389957472;  // rad (75°) between the marker normal and the view
   // IPPE's two planar solutions: the one with the lower reprojection error wins when the other's
-  // is this many times larger; otherwise the one nearer the marker's last pose (continuity).
+  // is both this many times larger and this many px larger (a difference within the corner noise
+  // proves nothing); otherwise the one nearer the marker's last pose (continuity).
   double ambiguityRatio = 3.0;
+  double ambiguityMargin = 0.5;
   double continuityTimeout = 2.0;       // s: an older last pose does not count
 };
 

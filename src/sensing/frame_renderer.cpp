@@ -252,9 +252,16 @@ void FrameRenderer::renderMarker(std::size_t i, const model::TrueState& state, c
 
   // Blur the marker's neighbourhood: motion during the exposure, then scatter and defocus.
   const cv::Rect blurRect = cv::Rect(roi.x - margin, roi.y - margin, roi.width + 2 * margin, roi.height + 2 * margin) & frameRect;
-  cv::Mat patch = frame_(blurRect);
-  if (std::hypot(motion.x, motion.y) > 0.3) cv::filter2D(patch, patch, -1, motionKernel(motion.x, motion.y), cv::Point(-1, -1), 0, cv::BORDER_REPLICATE);
-  if (sigma > 0.05) cv::GaussianBlur(patch, patch, cv::Size(0, 0), sigma, sigma, cv::BORDER_REPLICATE);
+  // (Out of place: filtering a view in place reads rows it has already written.)
+  cv::Mat patch = frame_(blurRect), blurred;
+  if (std::hypot(motion.x, motion.y) > 0.3) {
+    cv::filter2D(patch, blurred, -1, motionKernel(motion.x, motion.y), cv::Point(-1, -1), 0, cv::BORDER_REPLICATE);
+    blurred.copyTo(patch);
+  }
+  if (sigma > 0.05) {
+    cv::GaussianBlur(patch, blurred, cv::Size(0, 0), sigma, sigma, cv::BORDER_REPLICATE);
+    blurred.copyTo(patch);
+  }
 }
 
 void FrameRenderer::render(const model::TrueState& state, const Visibility* visibility, core::RandomStream& noise, ImageFormat format,

@@ -51,7 +51,7 @@ std::optional<model::MarkerDetection> MarkerPoseEstimator::estimate(std::size_t 
   if (error[1] < error[0]) std::swap(solutions[0], solutions[1]), std::swap(error[0], error[1]);
   int chosen = 0;
   const Last& last = last_[marker];
-  if (n < 2 || error[1] > detector_.ambiguityRatio * error[0]) {
+  if (n < 2 || (error[1] > detector_.ambiguityRatio * error[0] && error[1] - error[0] > detector_.ambiguityMargin)) {
     lastChoice_ = AmbiguityChoice::Clear;
   } else if (last.valid && time - last.time <= detector_.continuityTimeout) {
     lastChoice_ = AmbiguityChoice::Continuity;

@@ -2,8 +2,8 @@
 // Marker pose from its four image corners: solvePnP with SOLVEPNP_IPPE_SQUARE, which returns
 // both solutions of the planar ambiguity (a square seen nearly face-on can be tilted either way,
 // the "flips" of ../shared/FACTS.md). The lower reprojection error wins when it is clearly lower
-// (model::DetectorSpec::ambiguityRatio); otherwise the solution nearer the marker's last accepted
-// pose, if it is recent, wins. Detections with a large reprojection error or seen too obliquely
+// (model::DetectorSpec: ambiguityRatio and ambiguityMargin); otherwise the solution nearer the
+// marker's last accepted pose, if it is recent, wins. Detections with a large reprojection error or seen too obliquely
 // are rejected. Image mode and corners mode share this stage, so they share its failure modes.
 #include <opencv2/core.hpp>
 
