@@ -10,5 +10,6 @@ struct ExitStatus {
 };
 
 void addInfoCommand(CLI::App& app);
+void addRenderCommand(CLI::App& app);
 
 }  // namespace panelsim::cli
