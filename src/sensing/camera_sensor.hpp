@@ -23,6 +23,9 @@ class CameraSensor {
   // The camera `camera` of `world` (an InputError when it has none of that name), its noise
   // streams derived from the trial `seed`.
   CameraSensor(std::shared_ptr<const model::World> world, const std::string& camera, std::uint64_t seed);
+  // Its parts point at one another: not copyable (hold it by unique_ptr to move it).
+  CameraSensor(const CameraSensor&) = delete;
+  CameraSensor& operator=(const CameraSensor&) = delete;
 
   // The markers seen at `state`. `visibility` may be null (nothing occludes).
   std::vector<model::MarkerDetection> observe(const model::TrueState& state, const Visibility* visibility = nullptr);
