@@ -165,7 +165,7 @@ def arm_links():
     links["part4_jaw1"] = m
     m = Mesh().box((-0.015, -0.029, 0.0), (0.0, 0.029, 0.032))
     m.box((-0.04, -0.03, 0.03), (0.0, 0.03, 0.105))
-    m.box((0.0, -0.035, 0.01), (0.006, 0.035, 0.11))                        # plate for the gripper marker
+    m.box((0.0, -0.05, 0.01), (0.006, 0.05, 0.11))                          # 100 mm plate: 80 mm marker, 10 mm quiet zone
     links["part4_jaw2"] = m
     return links
 

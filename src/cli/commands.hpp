@@ -14,5 +14,6 @@ void addMergeCommand(CLI::App& app);
 void addRunCommand(CLI::App& app);
 void addStudyCommand(CLI::App& app);
 void addReportCommand(CLI::App& app);
+void addRenderCommand(CLI::App& app);
 
 }  // namespace panelsim::cli

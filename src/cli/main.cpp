@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   panelsim::cli::addStudyCommand(app);
   panelsim::cli::addMergeCommand(app);
   panelsim::cli::addReportCommand(app);
+  panelsim::cli::addRenderCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

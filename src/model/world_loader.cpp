@@ -311,6 +311,7 @@ void readVision(YamlMap m, VisionSpec& v) {
   m.read("pixel_noise", v.pixelNoise, Bound::nonNegative());
   m.read("pixel_noise_per_blur", v.pixelNoisePerBlur, Bound::nonNegative());
   m.read("pixel_noise_near_limit", v.pixelNoiseNearLimit, Bound::nonNegative());
+  m.read("size_noise_near_limit", v.sizeNoiseNearLimit, Bound::nonNegative());
   m.read("corner_bias", v.cornerBias, Bound::range(-3.0, 3.0));
   m.read("corner_bias_per_blur", v.cornerBiasPerBlur, Bound::range(-3.0, 3.0));
   m.read("min_marker_pixels", v.minMarkerPixels, Bound::nonNegative());
@@ -348,6 +349,7 @@ void readVision(YamlMap m, VisionSpec& v) {
   d.read("max_reprojection_error", v.detector.maxReprojectionError, Bound::positive());
   d.read("max_view_angle", v.detector.maxViewAngle, Bound{0.0, M_PI / 2});
   d.read("ambiguity_ratio", v.detector.ambiguityRatio, Bound::range(1.0, 1e6));
+  d.read("ambiguity_margin", v.detector.ambiguityMargin, Bound::nonNegative());
   d.read("continuity_timeout", v.detector.continuityTimeout, Bound::nonNegative());
   d.finish();
   m.finish();

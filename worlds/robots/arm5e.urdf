@@ -137,9 +137,9 @@
   </joint>
   <link name="part4_jaw2">
     <inertial>
-      <origin xyz="-0.0147406340058 0 0.0605004803074" rpy="0 0 0"/>
+      <origin xyz="-0.0135483870968 0 0.0604668458781" rpy="0 0 0"/>
       <mass value="0.45"/>
-      <inertia ixx="0.000476703566179" ixy="0" ixz="2.87637448197e-05" iyy="0.000414294908188" iyz="0" izz="0.000222009497629"/>
+      <inertia ixx="0.000525067247297" ixy="0" ixz="2.70811654527e-05" iyy="0.000420630306611" iyz="0" izz="0.000271250156087"/>
     </inertial>
     <visual>
       <geometry><mesh filename="../../meshes/arm5e_part4_jaw2.obj"/></geometry>
