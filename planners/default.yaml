@@ -8,7 +8,7 @@ planners:
   RRT: {range: 0.7, goal_bias: 0.05}
   RRTstar: {range: 0.7, goal_bias: 0.05}
   InformedRRTstar: {range: 0.7}
-  BITstar: {samples_per_batch: 100}
+  kBITstar: {planner: BITstar, samples_per_batch: 100}  # OMPL names its k-nearest BIT* so
   PRM: {max_nearest_neighbors: 10}
   PRMstar: {}
   LazyPRM: {range: 0.7}

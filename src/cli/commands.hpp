@@ -10,5 +10,8 @@ struct ExitStatus {
 };
 
 void addInfoCommand(CLI::App& app);
+void addPlanCommand(CLI::App& app);
+void addCheckCommand(CLI::App& app);
+void addBenchPlannersCommand(CLI::App& app);
 
 }  // namespace panelsim::cli

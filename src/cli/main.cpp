@@ -15,6 +15,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "panelsim 0.1.0");
   panelsim::cli::addInfoCommand(app);
+  panelsim::cli::addPlanCommand(app);
+  panelsim::cli::addCheckCommand(app);
+  panelsim::cli::addBenchPlannersCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

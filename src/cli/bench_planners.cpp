@@ -1,0 +1,83 @@
+// panelsim bench-planners [WORLD] --planners FILE --runs N --time T [--out DIR]: an OMPL benchmark
+// of a planner set on the approach problems, with its log, CSV, Markdown table and box plots.
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+
+#include "cli/commands.hpp"
+#include "cli/common.hpp"
+#include "cli/planning_common.hpp"
+#include "planning/benchmark.hpp"
+
+namespace panelsim::cli {
+namespace {
+
+struct BenchArgs {
+  std::string world, planners, hardWorld, out = "planner_benchmark";
+  int runs = 10;
+  double time = 1.0;
+  std::uint64_t seed = 1;
+};
+
+// Quotes a path for the shell.
+std::string quoted(const std::filesystem::path& p) {
+  std::string out = "'";
+  for (const char c : p.string()) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+// Box plots by scripts/plot_benchmark.py (matplotlib under the system Python); a warning, not a
+// failure, when that is not there.
+void plot(const std::filesystem::path& csv, const std::filesystem::path& out) {
+  const std::filesystem::path script = dataDir() / "scripts" / "plot_benchmark.py";
+  if (std::system("/usr/bin/python3 -c 'import matplotlib' > /dev/null 2>&1") != 0) {
+    std::cerr << "bench-planners: warning: /usr/bin/python3 with matplotlib is missing; no box plots (apt-get install python3-matplotlib)\n";
+    return;
+  }
+  const std::string command = "/usr/bin/python3 " + quoted(script) + " " + quoted(csv) + " " + quoted(out);
+  if (std::system(command.c_str()) != 0) std::cerr << "bench-planners: warning: the box plots failed: " << command << "\n";
+}
+
+void run(const BenchArgs& args) {
+  const auto world = model::loadWorld(worldPath(args.world), dataDir());
+  const auto hard = model::loadWorld(args.hardWorld.empty() ? dataDir() / "worlds" / "tank_obstacle.yaml" : std::filesystem::path(args.hardWorld),
+                                     dataDir());
+  const auto planners = planning::loadPlannerSet(args.planners.empty() ? defaultPlannerSet() : std::filesystem::path(args.planners));
+  const auto problems = planning::approachBenchmarkProblems(std::make_shared<const planning::CollisionModel>(world),
+                                                            std::make_shared<const planning::CollisionModel>(hard));
+  planning::BenchmarkOptions options;
+  options.runs = args.runs;
+  options.timeLimit = args.time;
+  options.seed = args.seed;
+  std::fprintf(stderr, "bench-planners: %zu planners × %zu problems × %d runs, at most %.3g s each\n", planners.size(), problems.size(),
+               args.runs, args.time);
+  const std::filesystem::path out = args.out;
+  const auto runs = planning::runBenchmark(problems, planners, options, out, [](const std::string& line) { std::cerr << line << "\n"; });
+  planning::writeRunsCsv(out / "runs.csv", runs);
+  planning::writeSummaryMarkdown(out / "summary.md", runs, options);
+  plot(out / "runs.csv", out);
+  std::printf("wrote %s: one OMPL log per problem (*.log, for ompl_benchmark_statistics), runs.csv, summary.md, box plots (*.png)\n",
+              out.c_str());
+}
+
+}  // namespace
+
+void addBenchPlannersCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("bench-planners",
+                                 "Compare planners (ompl::tools::Benchmark) on the approach problems of both tasks (initial posture →\n"
+                                 "pre-manipulation, pre-manipulation → manipulation) and on the valve approach around the protective\n"
+                                 "bar of worlds/tank_obstacle.yaml. Writes the OMPL logs, a CSV of every run, a Markdown table and box\n"
+                                 "plots. Progress goes to stderr.");
+  auto args = std::make_shared<BenchArgs>();
+  cmd->add_option("world", args->world, "World file (YAML); default: worlds/tank.yaml");
+  cmd->add_option("--planners", args->planners, "Planner set (YAML); default: planners/default.yaml");
+  cmd->add_option("--runs", args->runs, "Runs per planner and problem (default 10)")->check(CLI::PositiveNumber);
+  cmd->add_option("--time", args->time, "Time limit per run, s (default 1)")->check(CLI::PositiveNumber);
+  cmd->add_option("--out", args->out, "Output folder (default planner_benchmark)");
+  cmd->add_option("--seed", args->seed, "Benchmark seed (default 1)");
+  cmd->add_option("--hard-world", args->hardWorld, "World of the detour problem; default: worlds/tank_obstacle.yaml");
+  cmd->callback([args] { run(*args); });
+}
+
+}  // namespace panelsim::cli

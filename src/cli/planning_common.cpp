@@ -1,0 +1,16 @@
+#include "cli/planning_common.hpp"
+
+#include "cli/common.hpp"
+
+namespace panelsim::cli {
+
+std::filesystem::path defaultPlannerSet() { return dataDir() / "planners" / "default.yaml"; }
+
+planning::PlannerSpec findPlanner(const std::string& name, const std::filesystem::path& set) {
+  if (std::filesystem::exists(set))
+    for (const auto& spec : planning::loadPlannerSet(set))
+      if (spec.label == name) return spec;
+  return planning::plannerOfType(name);
+}
+
+}  // namespace panelsim::cli
