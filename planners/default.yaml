@@ -17,5 +17,5 @@ planners:
   LBKPIECE1: {range: 0.7}
   EST: {range: 0.7, goal_bias: 0.05}
   SBL: {range: 0.7}
-  FMT: {num_samples: 1000}
+  FMT: {num_samples: 300}
   STRIDE: {range: 0.7, goal_bias: 0.05}

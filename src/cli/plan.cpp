@@ -56,8 +56,8 @@ void run(const PlanArgs& args) {
     std::printf(": %s\n", r.message.c_str());
     throw ExitStatus{1};
   }
-  std::printf(" in %.3f ms, simplified in %.3f ms, verified continuously in %.3f ms\n", r.planSeconds * 1e3, r.simplifySeconds * 1e3,
-              r.verifySeconds * 1e3);
+  std::printf(" in %.3f ms, simplified in %.3f ms (%llu collision checks), verified continuously in %.3f ms\n", r.planSeconds * 1e3,
+              r.simplifySeconds * 1e3, static_cast<unsigned long long>(r.stateChecks), r.verifySeconds * 1e3);
   const double speed = world->spec.controller.maxJointVelocity;
   const std::vector<double> times = planning::timesAlong(r.path, speed);
   std::printf("path: %zu states, length %.4f rad (joint space), clearance %.1f mm (%s), %.2f s at %.2g rad/s\n", r.path.size(), r.length,

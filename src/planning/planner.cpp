@@ -77,6 +77,7 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSpec& planner, cons
     r.message = "the goal region is empty";
     return r;
   }
+  const std::uint64_t checksBefore = scene.checks();
   {
     const OmplSession session(options.seed);
     auto setup = makeSetup(problem);
@@ -99,6 +100,7 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSpec& planner, cons
     const auto& states = path.getStates();
     for (const ob::State* s : states) r.path.push_back(toJoints(s, scene.model().arm().dof()));
   }
+  r.stateChecks = scene.checks() - checksBefore;
   for (std::size_t i = 0; i + 1 < r.path.size(); ++i) r.length += (r.path[i + 1] - r.path[i]).norm();
   r.status = PlanStatus::Solved;
   if (options.verify) {

@@ -48,6 +48,7 @@ struct PlanResult {
   double clearance = 0.0;                // m: the smallest distance along the path, at the resolution
   std::string closestPair;               // where that distance is
   double planSeconds = 0.0, simplifySeconds = 0.0, verifySeconds = 0.0;
+  std::uint64_t stateChecks = 0;         // collision checks of planning and simplification
   bool solved() const { return status == PlanStatus::Solved; }
 };
 

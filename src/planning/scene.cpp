@@ -148,6 +148,7 @@ bool Scene::narrowphaseFree(const ArmPoses& poses, const PairList& candidates) c
 }
 
 bool Scene::isFree(const model::JointVector& q, double jaw) const {
+  checks_.count.fetch_add(1, std::memory_order_relaxed);
   ArmPoses poses;
   armPoses(q, jaw, poses);
   PairList candidates;

@@ -14,6 +14,8 @@
 // shoulder's pair with the hull (5 mm apart by design) reached fcl::collide in 84% of random
 // states at ≈ 10 µs each (FCL's PCA-fitted box around the hull is loose too).
 #include <array>
+#include <atomic>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -98,6 +100,9 @@ class Scene {
 
   // True when no checked pair touches (and no arm body lies inside a closed obstacle).
   bool isFree(const model::JointVector& q, double jaw) const;
+  // How many isFree calls this scene has answered (a copy starts from 0): plan reports it, and the
+  // benchmark splits a plan's time with it.
+  std::uint64_t checks() const { return checks_.count.load(std::memory_order_relaxed); }
   // The deepest contact at q, or none.
   std::optional<Contact> deepestContact(const model::JointVector& q, double jaw) const;
   // The smallest distance over the checked pairs (FCL mesh distance, pruned by box distances).
@@ -121,6 +126,12 @@ class Scene {
   std::vector<Eigen::AlignedBox3d> envBox_;
   std::vector<OrientedBox> envObb_;
   std::vector<BodyPair> pairs_;
+  struct Counter {
+    mutable std::atomic<std::uint64_t> count{0};
+    Counter() = default;
+    Counter(const Counter&) {}
+    Counter& operator=(const Counter&) { return *this; }
+  } checks_;
 };
 
 // The box of `local` (in a body frame) after placing the body at M.

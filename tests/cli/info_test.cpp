@@ -80,7 +80,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadWorld{"table_order", "perturbation:\n  table:\n    - {t: 1, values: [0,0,0,0,0,0]}\n    - {t: 0.5, values: [0,0,0,0,0,0]}\n",
                  ":4: perturbation.table.1.t: times must increase"},
         BadWorld{"sinusoid_axis", "perturbation:\n  sinusoids:\n    - {axis: w, amplitude: 1}\n",
-                 ":3: perturbation.sinusoids.0.axis: 'w' is not one of"}),
+                 ":3: perturbation.sinusoids.0.axis: 'w' is not one of"},
+        BadWorld{"obstacle_builtin_name", "panel:\n  obstacles:\n    - {name: vehicle, mesh: " + kRoot + "/meshes/protective_bar.obj}\n",
+                 ":3: panel.obstacles.0.name: 'vehicle' names a built-in body"},
+        BadWorld{"obstacle_without_mesh", "panel:\n  obstacles:\n    - {name: bar}\n", ":3: panel.obstacles.0.mesh: missing"},
+        BadWorld{"obstacle_missing_mesh", "panel:\n  obstacles:\n    - {name: bar, mesh: nowhere.obj}\n",
+                 ":3: panel.obstacles.0.mesh: no such file"}),
     [](const ::testing::TestParamInfo<BadWorld>& info) { return std::string(info.param.name); });
 
 TEST(Info, AMissingWorldFileIsBadInput) {

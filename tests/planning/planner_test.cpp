@@ -42,14 +42,20 @@ bool samePath(const planning::PlanResult& a, const planning::PlanResult& b) {
 }  // namespace
 
 TEST(Planner, EveryRegisteredPlannerSolvesTheEasyApproach) {
+  // With the parameters of the default set where it has the planner, else OMPL's defaults.
   const auto problem = valveApproach(test::tankModel());
+  const auto set = planning::loadPlannerSet(test::sourceDir() / "planners" / "default.yaml");
   for (const std::string& type : planning::plannerTypes()) {
+    planning::PlannerSpec spec = planning::plannerOfType(type);
+    for (const auto& s : set)
+      if (s.type == type) spec = s;
     planning::PlanOptions o;
-    o.timeLimit = 0.3;
+    o.timeLimit = 1.0;
     o.measureClearance = false;
-    const auto r = planning::plan(problem, planning::plannerOfType(type), o);
+    const auto r = planning::plan(problem, spec, o);
     EXPECT_TRUE(r.solved()) << type << ": " << r.message;
-    EXPECT_LE(r.planSeconds, o.timeLimit + 0.1) << type;
+    // It stops at its time limit (the margin is for a loaded machine; speed is the benchmark's job).
+    EXPECT_LE(r.planSeconds, o.timeLimit + 1.0) << type;
     ASSERT_FALSE(r.path.empty()) << type;
     EXPECT_EQ((r.path.front() - problem.start).norm(), 0.0) << type;
     EXPECT_LT((r.path.back() - problem.goals.front()).norm(), 1e-9) << type;

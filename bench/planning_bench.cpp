@@ -1,0 +1,164 @@
+// Speed goals of the planning layer (issue 6):
+//  - state validity checks of the whole arm against the scene with meshes, on uniform random joint
+//    samples: ≥ 500,000 per second on one core;
+//  - RRTConnect on the valve approach, with motion validation and simplification: median ≤ 1 ms,
+//    100% solved within 1 s.
+// Each stage of a check is timed on its own (kinematics, broadphase, narrowphase), and the plan's
+// time is split with them: its collision checks × the stage costs measured on states of the
+// approach, the rest being OMPL's own work.
+//
+//   build/bench/planning_bench --benchmark_filter=. --benchmark_counters_tabular=true
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+
+#include "core/random.hpp"
+#include "planning/planner.hpp"
+
+using namespace panelsim;
+
+namespace {
+
+const std::shared_ptr<const planning::CollisionModel>& tank() {
+  static const auto m =
+      std::make_shared<const planning::CollisionModel>(model::loadWorld(std::string(PANELSIM_SOURCE_DIR) + "/worlds/tank.yaml", PANELSIM_SOURCE_DIR));
+  return m;
+}
+
+const planning::Scene& scene() {
+  static const planning::Scene s(tank(), planning::ScenePose::fromWorld(tank()->world()));
+  return s;
+}
+
+// Uniform random joint samples within the limits, the jaw closed.
+const std::vector<model::JointVector>& uniformSamples() {
+  static const std::vector<model::JointVector> samples = [] {
+    core::RandomStream rng(2024, "planning bench");
+    const model::ArmModel& arm = tank()->arm();
+    std::vector<model::JointVector> out;
+    for (int k = 0; k < 4096; ++k) {
+      model::JointVector q(arm.dof());
+      for (int i = 0; i < arm.dof(); ++i) q[i] = rng.uniform(arm.armJoint(i).lower, arm.armJoint(i).upper);
+      out.push_back(q);
+    }
+    return out;
+  }();
+  return samples;
+}
+
+const planning::PlanningProblem& valveApproach() {
+  static const planning::PlanningProblem p = [] {
+    const auto& w = tank()->world();
+    return *planning::approachProblem(scene(), model::Task::Valve, "pre_manipulation", w.initialArmPosture(model::Task::Valve), 0.0,
+                                      w.bMo(model::Task::Valve))
+                .problem;
+  }();
+  return p;
+}
+
+// States the valve approach checks: along its start → goal line at the resolution.
+const std::vector<model::JointVector>& approachSamples() {
+  static const std::vector<model::JointVector> samples = [] {
+    const auto& p = valveApproach();
+    const planning::ArmState a{p.start, 0.0}, b{p.goals.front(), 0.0};
+    const int n = planning::stepsFor(*tank(), a, b, p.resolution);
+    std::vector<model::JointVector> out;
+    for (int k = 0; k <= n; ++k) out.push_back(planning::interpolate(a, b, static_cast<double>(k) / n).q);
+    return out;
+  }();
+  return samples;
+}
+
+struct StageCosts {
+  double kinematics, broadphase, narrowphase;  // s per check
+};
+
+// Times the three stages on `samples` (each stage alone, its inputs precomputed).
+StageCosts stageCosts(const std::vector<model::JointVector>& samples, int rounds) {
+  const planning::Scene& s = scene();
+  std::vector<planning::ArmPoses> poses(samples.size());
+  std::vector<planning::PairList> lists(samples.size());
+  const auto time = [&](auto&& body) {
+    const auto start = std::chrono::steady_clock::now();
+    for (int r = 0; r < rounds; ++r)
+      for (std::size_t i = 0; i < samples.size(); ++i) body(i);
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / (rounds * samples.size());
+  };
+  StageCosts c{};
+  c.kinematics = time([&](std::size_t i) { s.armPoses(samples[i], 0.0, poses[i]); });
+  c.broadphase = time([&](std::size_t i) { s.broadphase(poses[i], lists[i]); });
+  bool any = false;
+  c.narrowphase = time([&](std::size_t i) { any ^= s.narrowphaseFree(poses[i], lists[i]); });
+  benchmark::DoNotOptimize(any);
+  return c;
+}
+
+void BM_StateValidity(benchmark::State& state) {
+  const auto& samples = uniformSamples();
+  std::size_t i = 0, free = 0, n = 0;
+  for (auto _ : state) {
+    free += scene().isFree(samples[i], 0.0) ? 1 : 0;
+    i = (i + 1) % samples.size();
+    ++n;
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(n));
+  state.counters["free_fraction"] = static_cast<double>(free) / static_cast<double>(n);
+  const StageCosts c = stageCosts(samples, 5);
+  state.counters["kinematics_us"] = c.kinematics * 1e6;
+  state.counters["broadphase_us"] = c.broadphase * 1e6;
+  state.counters["narrowphase_us"] = c.narrowphase * 1e6;
+}
+BENCHMARK(BM_StateValidity);
+
+// One stage alone, on uniform samples.
+void BM_Kinematics(benchmark::State& state) {
+  const auto& samples = uniformSamples();
+  planning::ArmPoses poses;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    scene().armPoses(samples[i], 0.0, poses);
+    benchmark::DoNotOptimize(poses);
+    i = (i + 1) % samples.size();
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_Kinematics);
+
+void BM_RRTConnectValveApproach(benchmark::State& state) {
+  const auto& problem = valveApproach();
+  const planning::PlannerSpec planner = planning::plannerOfType("RRTConnect");
+  std::vector<double> times;
+  std::uint64_t seed = 1, checks = 0;
+  int solved = 0;
+  for (auto _ : state) {
+    planning::PlanOptions options;
+    options.seed = seed++;
+    options.timeLimit = 1.0;
+    options.verify = false;            // the plan itself: planning with motion validation, simplification
+    options.measureClearance = false;
+    const auto start = std::chrono::steady_clock::now();
+    const planning::PlanResult r = planning::plan(problem, planner, options);
+    times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    solved += r.solved() ? 1 : 0;
+    checks += r.stateChecks;
+  }
+  std::sort(times.begin(), times.end());
+  const double median = times[times.size() / 2];
+  const double perPlanChecks = static_cast<double>(checks) / static_cast<double>(times.size());
+  const StageCosts c = stageCosts(approachSamples(), 20);
+  state.counters["median_ms"] = median * 1e3;
+  state.counters["p90_ms"] = times[times.size() * 9 / 10] * 1e3;
+  state.counters["max_ms"] = times.back() * 1e3;
+  state.counters["solved_pct"] = 100.0 * solved / static_cast<double>(times.size());
+  state.counters["checks"] = perPlanChecks;
+  state.counters["kinematics_ms"] = perPlanChecks * c.kinematics * 1e3;
+  state.counters["broadphase_ms"] = perPlanChecks * c.broadphase * 1e3;
+  state.counters["narrowphase_ms"] = perPlanChecks * c.narrowphase * 1e3;
+  state.counters["ompl_ms"] = (median - perPlanChecks * (c.kinematics + c.broadphase + c.narrowphase)) * 1e3;
+}
+BENCHMARK(BM_RRTConnectValveApproach)->Iterations(300)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
