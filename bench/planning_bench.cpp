@@ -5,13 +5,18 @@
 //    100% solved within 1 s.
 // Each stage of a check is timed on its own (kinematics, broadphase, narrowphase), and the plan's
 // time is split with them: its collision checks × the stage costs measured on states of the
-// approach, the rest being OMPL's own work.
+// approach, the rest being OMPL's own work. Two alternatives of ../shared/FACTS.md are timed on the
+// same samples: fcl::collide on every pair with no box test, and FCL's dynamic AABB tree managers.
 //
 //   build/bench/planning_bench --benchmark_filter=. --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
+#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
+#include <fcl/narrowphase/collision.h>
 
 #include <algorithm>
 #include <chrono>
+#include <set>
+#include <tuple>
 
 #include "core/random.hpp"
 #include "planning/planner.hpp"
@@ -124,6 +129,106 @@ void BM_Kinematics(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_Kinematics);
+
+// The same check without the box test: fcl::collide on every checked pair.
+void BM_CollideEveryPair(benchmark::State& state) {
+  const auto& samples = uniformSamples();
+  const planning::Scene& s = scene();
+  const auto& bodies = s.model().armBodies();
+  const auto& env = s.model().environment();
+  planning::ArmPoses poses;
+  std::size_t i = 0;
+  const fcl::CollisionRequestd request;
+  for (auto _ : state) {
+    s.armPoses(samples[i], 0.0, poses);
+    bool free = true;
+    for (const auto& p : s.pairs()) {
+      fcl::CollisionResultd result;
+      const auto& other = p.self ? bodies[p.other].shape : env[p.other].shape;
+      fcl::collide(bodies[p.arm].shape.geometry.get(), poses.bMl[p.arm], other.geometry.get(), p.self ? poses.bMl[p.other] : s.environmentPose(p.other),
+                   request, result);
+      if (result.isCollision()) {
+        free = false;
+        break;
+      }
+    }
+    benchmark::DoNotOptimize(free);
+    i = (i + 1) % samples.size();
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_CollideEveryPair);
+
+// FCL's broadphase managers instead of the per-pair box test: the arm's objects are updated and
+// collided against a static manager of the environment, and against themselves, with the
+// allowed-collision matrix applied in the callback.
+void BM_DynamicAabbTreeManagers(benchmark::State& state) {
+  const auto& samples = uniformSamples();
+  const planning::Scene& s = scene();
+  const auto& bodies = s.model().armBodies();
+  const auto& env = s.model().environment();
+  struct Tag {
+    bool arm;
+    int index;
+  };
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> armObjects, envObjects;
+  std::vector<Tag> tags;
+  tags.reserve(bodies.size() + env.size());
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    armObjects.push_back(std::make_unique<fcl::CollisionObjectd>(std::const_pointer_cast<fcl::CollisionGeometryd>(bodies[b].shape.geometry)));
+    tags.push_back({true, static_cast<int>(b)});
+    armObjects.back()->setUserData(&tags.back());
+  }
+  for (std::size_t e = 0; e < env.size(); ++e) {
+    envObjects.push_back(std::make_unique<fcl::CollisionObjectd>(std::const_pointer_cast<fcl::CollisionGeometryd>(env[e].shape.geometry),
+                                                                 s.environmentPose(static_cast<int>(e))));
+    tags.push_back({false, static_cast<int>(e)});
+    envObjects.back()->setUserData(&tags.back());
+  }
+  // Which pairs the allowed-collision matrix checks, by (arm body, other) as the scene has them.
+  std::set<std::tuple<bool, int, int>> checked;
+  for (const auto& p : s.pairs()) {
+    checked.insert({p.self, p.arm, p.other});
+    if (p.self) checked.insert({true, p.other, p.arm});
+  }
+  fcl::DynamicAABBTreeCollisionManagerd armManager, envManager;
+  for (auto& o : armObjects) armManager.registerObject(o.get());
+  for (auto& o : envObjects) envManager.registerObject(o.get());
+  armManager.setup();
+  envManager.setup();
+  struct Data {
+    const std::set<std::tuple<bool, int, int>>* checked;
+    bool collided = false;
+  } data{&checked};
+  const auto callback = [](fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* raw) {
+    auto* d = static_cast<Data*>(raw);
+    const Tag* ta = static_cast<const Tag*>(a->getUserData());
+    const Tag* tb = static_cast<const Tag*>(b->getUserData());
+    if (!ta->arm) std::swap(ta, tb), std::swap(a, b);
+    if (!d->checked->count({tb->arm, ta->index, tb->index})) return false;
+    fcl::CollisionResultd result;
+    fcl::collide(a, b, fcl::CollisionRequestd(), result);
+    d->collided = result.isCollision();
+    return d->collided;  // true stops the manager
+  };
+  std::array<core::Pose, planning::kMaxLinks> bMl;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    s.model().kinematics().compute(samples[i], 0.0, bMl.data());
+    for (std::size_t b = 0; b < bodies.size(); ++b) {
+      armObjects[b]->setTransform(bMl[bodies[b].link]);
+      armObjects[b]->computeAABB();
+    }
+    armManager.update();
+    data.collided = false;
+    armManager.collide(&envManager, &data, callback);
+    if (!data.collided) armManager.collide(&data, callback);
+    benchmark::DoNotOptimize(data.collided);
+    i = (i + 1) % samples.size();
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_DynamicAabbTreeManagers);
 
 void BM_RRTConnectValveApproach(benchmark::State& state) {
   const auto& problem = valveApproach();
