@@ -84,7 +84,14 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSpec& planner, cons
     setup->setPlanner(makePlanner(planner, setup->getSpaceInformation()));
     setup->setup();
     auto start = std::chrono::steady_clock::now();
-    setup->solve(ob::timedPlannerTerminationCondition(options.timeLimit));
+    try {
+      setup->solve(ob::timedPlannerTerminationCondition(options.timeLimit));
+    } catch (const std::exception& e) {
+      // OMPL reports a planner that cannot work on the problem by throwing: a result, not a crash.
+      r.status = PlanStatus::NotFound;
+      r.message = planner.label + " failed: " + e.what();
+      return r;
+    }
     r.planSeconds = secondsSince(start);
     if (!setup->haveExactSolutionPath()) {
       r.status = PlanStatus::NotFound;

@@ -22,8 +22,12 @@ ScenePose ScenePose::fromWorld(const model::World& world) {
 }
 
 ScenePose ScenePose::fromObjectEstimate(const model::World& world, model::Task task, const core::Pose& bMo) {
+  return fromPanelEstimate(world, bMo * world.pMo(task).inverse());
+}
+
+ScenePose ScenePose::fromPanelEstimate(const model::World& world, const core::Pose& bMp) {
   ScenePose s;
-  s.bMp = bMo * world.pMo(task).inverse();
+  s.bMp = bMp;
   s.bMv = s.bMp * world.pMo(model::Task::Valve);
   s.bMh = s.bMp * world.pMo(model::Task::HotStab);
   s.bMa = world.spec.arm.aMb.inverse();

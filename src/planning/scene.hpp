@@ -38,6 +38,9 @@ struct ScenePose {
   // (bMo = bMc · cMo from the camera); the other device follows the panel. The vehicle is where
   // the arm's mount puts it (bMa = aMb⁻¹).
   static ScenePose fromObjectEstimate(const model::World& world, model::Task task, const core::Pose& bMo);
+  // The same from an estimate of the panel itself (bMp); the devices follow it. A caller with an
+  // estimate of each device sets bMv and bMh afterwards.
+  static ScenePose fromPanelEstimate(const model::World& world, const core::Pose& bMp);
 };
 
 // Poses of the arm bodies (indexed like CollisionModel::armBodies) in the base frame.
