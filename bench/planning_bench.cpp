@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <set>
 #include <tuple>
 
@@ -75,20 +76,27 @@ const std::vector<model::JointVector>& approachSamples() {
   return samples;
 }
 
+// CPU time of this thread (s): on a machine shared with other jobs, wall time counts their turns too.
+double cpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 struct StageCosts {
   double kinematics, broadphase, narrowphase;  // s per check
 };
 
-// Times the three stages on `samples` (each stage alone, its inputs precomputed).
+// Times the three stages on `samples` (each stage alone, its inputs precomputed), in CPU time.
 StageCosts stageCosts(const std::vector<model::JointVector>& samples, int rounds) {
   const planning::Scene& s = scene();
   std::vector<planning::ArmPoses> poses(samples.size());
   std::vector<planning::PairList> lists(samples.size());
   const auto time = [&](auto&& body) {
-    const auto start = std::chrono::steady_clock::now();
+    const double start = cpuSeconds();
     for (int r = 0; r < rounds; ++r)
       for (std::size_t i = 0; i < samples.size(); ++i) body(i);
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / (rounds * samples.size());
+    return (cpuSeconds() - start) / static_cast<double>(rounds * samples.size());
   };
   StageCosts c{};
   c.kinematics = time([&](std::size_t i) { s.armPoses(samples[i], 0.0, poses[i]); });
@@ -109,7 +117,8 @@ void BM_StateValidity(benchmark::State& state) {
   }
   state.SetItemsProcessed(static_cast<int64_t>(n));
   state.counters["free_fraction"] = static_cast<double>(free) / static_cast<double>(n);
-  const StageCosts c = stageCosts(samples, 5);
+  // 512 samples: their precomputed poses (≈ 3 KB each) then fit in the L2 cache, as one state's do.
+  const StageCosts c = stageCosts({samples.begin(), samples.begin() + 512}, 40);
   state.counters["kinematics_us"] = c.kinematics * 1e6;
   state.counters["broadphase_us"] = c.broadphase * 1e6;
   state.counters["narrowphase_us"] = c.narrowphase * 1e6;
@@ -233,7 +242,7 @@ BENCHMARK(BM_DynamicAabbTreeManagers);
 void BM_RRTConnectValveApproach(benchmark::State& state) {
   const auto& problem = valveApproach();
   const planning::PlannerSpec planner = planning::plannerOfType("RRTConnect");
-  std::vector<double> times;
+  std::vector<double> times, cpu;
   std::uint64_t seed = 1, checks = 0;
   int solved = 0;
   for (auto _ : state) {
@@ -243,16 +252,21 @@ void BM_RRTConnectValveApproach(benchmark::State& state) {
     options.verify = false;            // the plan itself: planning with motion validation, simplification
     options.measureClearance = false;
     const auto start = std::chrono::steady_clock::now();
+    const double startCpu = cpuSeconds();
     const planning::PlanResult r = planning::plan(problem, planner, options);
+    cpu.push_back(cpuSeconds() - startCpu);
     times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     solved += r.solved() ? 1 : 0;
     checks += r.stateChecks;
   }
   std::sort(times.begin(), times.end());
+  std::sort(cpu.begin(), cpu.end());
   const double median = times[times.size() / 2];
+  const double medianCpu = cpu[cpu.size() / 2];
   const double perPlanChecks = static_cast<double>(checks) / static_cast<double>(times.size());
   const StageCosts c = stageCosts(approachSamples(), 20);
   state.counters["median_ms"] = median * 1e3;
+  state.counters["median_cpu_ms"] = medianCpu * 1e3;
   state.counters["p90_ms"] = times[times.size() * 9 / 10] * 1e3;
   state.counters["max_ms"] = times.back() * 1e3;
   state.counters["solved_pct"] = 100.0 * solved / static_cast<double>(times.size());
@@ -260,7 +274,7 @@ void BM_RRTConnectValveApproach(benchmark::State& state) {
   state.counters["kinematics_ms"] = perPlanChecks * c.kinematics * 1e3;
   state.counters["broadphase_ms"] = perPlanChecks * c.broadphase * 1e3;
   state.counters["narrowphase_ms"] = perPlanChecks * c.narrowphase * 1e3;
-  state.counters["ompl_ms"] = (median - perPlanChecks * (c.kinematics + c.broadphase + c.narrowphase)) * 1e3;
+  state.counters["ompl_ms"] = (medianCpu - perPlanChecks * (c.kinematics + c.broadphase + c.narrowphase)) * 1e3;  // of the CPU median
 }
 BENCHMARK(BM_RRTConnectValveApproach)->Iterations(300)->Unit(benchmark::kMillisecond);
 

@@ -5,7 +5,7 @@
 // into a workspace distance.
 //
 // Geometry: BVH meshes with OBBRSS nodes (not convex pieces). The project's meshes are small
-// (≤ 110 triangles per arm link, ≈ 300 for the panel) and not convex (the panel with its boss and
+// (≤ 110 triangles per arm link, ≤ 300 for the panel and devices) and not convex (the panel with its boss and
 // marker plates, the socket's bore); OBBRSS trees answer collision and distance on them directly,
 // and FCL traverses OBBRSS pairs in relative coordinates without copying vertices. A BVH is a
 // surface, so a link wholly inside a closed obstacle touches no triangle: the scene catches that

@@ -8,8 +8,9 @@
 // A call is a function of its inputs and seed: it runs inside an OmplSession (ompl_session.hpp),
 // which seeds OMPL and keeps other threads' planning out until the path is simplified. With a
 // planner that stops at its first solution (RRTConnect, RRT, KPIECE1, BKPIECE1, LBKPIECE1, EST,
-// SBL, STRIDE, LazyPRM) the same seed gives the same path; the anytime planners use their whole
-// time limit and so depend on the clock. Every solution is simplified (OMPL's PathSimplifier
+// SBL, STRIDE, LazyPRM: tests/planning/planner_test.cpp) the same seed gives the same path; the
+// anytime planners use their whole time limit and so depend on the clock, and PRM's roadmap thread
+// races its solution check (repeatable on the approach problems, not by design). Every solution is simplified (OMPL's PathSimplifier
 // until it stops improving) and then verified continuously (motion.hpp): a path with a contact
 // between the discrete checks is returned with status Unverified, never as solved.
 #include <cstdint>

@@ -77,7 +77,7 @@ TEST(Planner, TheBarForcesADetourThatIsVerified) {
 
 TEST(Planner, TheSameSeedGivesTheSamePath) {
   const auto problem = valveApproach(obstacleModel());
-  for (const char* type : {"RRTConnect", "KPIECE1", "RRT"}) {
+  for (const char* type : {"RRTConnect", "RRT", "KPIECE1", "BKPIECE1", "LBKPIECE1", "EST", "SBL", "STRIDE", "LazyPRM"}) {
     const auto first = planWith(problem, type, 42);
     ASSERT_TRUE(first.solved()) << type;
     EXPECT_TRUE(samePath(first, planWith(problem, type, 42))) << type;
