@@ -15,5 +15,8 @@ void addRunCommand(CLI::App& app);
 void addStudyCommand(CLI::App& app);
 void addReportCommand(CLI::App& app);
 void addRenderCommand(CLI::App& app);
+void addPlanCommand(CLI::App& app);
+void addCheckCommand(CLI::App& app);
+void addBenchPlannersCommand(CLI::App& app);
 
 }  // namespace panelsim::cli

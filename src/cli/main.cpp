@@ -20,6 +20,9 @@ int main(int argc, char** argv) {
   panelsim::cli::addMergeCommand(app);
   panelsim::cli::addReportCommand(app);
   panelsim::cli::addRenderCommand(app);
+  panelsim::cli::addPlanCommand(app);
+  panelsim::cli::addCheckCommand(app);
+  panelsim::cli::addBenchPlannersCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -77,13 +77,21 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSpec& planner, cons
     r.message = "the goal region is empty";
     return r;
   }
+  const std::uint64_t checksBefore = scene.checks();
   {
     const OmplSession session(options.seed);
     auto setup = makeSetup(problem);
     setup->setPlanner(makePlanner(planner, setup->getSpaceInformation()));
     setup->setup();
     auto start = std::chrono::steady_clock::now();
-    setup->solve(ob::timedPlannerTerminationCondition(options.timeLimit));
+    try {
+      setup->solve(ob::timedPlannerTerminationCondition(options.timeLimit));
+    } catch (const std::exception& e) {
+      // OMPL reports a planner that cannot work on the problem by throwing: a result, not a crash.
+      r.status = PlanStatus::NotFound;
+      r.message = planner.label + " failed: " + e.what();
+      return r;
+    }
     r.planSeconds = secondsSince(start);
     if (!setup->haveExactSolutionPath()) {
       r.status = PlanStatus::NotFound;
@@ -99,6 +107,7 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSpec& planner, cons
     const auto& states = path.getStates();
     for (const ob::State* s : states) r.path.push_back(toJoints(s, scene.model().arm().dof()));
   }
+  r.stateChecks = scene.checks() - checksBefore;
   for (std::size_t i = 0; i + 1 < r.path.size(); ++i) r.length += (r.path[i + 1] - r.path[i]).norm();
   r.status = PlanStatus::Solved;
   if (options.verify) {

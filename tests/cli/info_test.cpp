@@ -92,7 +92,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadWorld{"grasp_zone", "panel:\n  hotstab:\n    grasp_zone: {min: [0, 0, 0], max: [0.01, 0.01, 0]}\n",
                  ":3: panel.hotstab.grasp_zone.max: must exceed min on every axis"},
         BadWorld{"physics_key", "physics:\n  solver_iteration: 5\n", ":2: physics.solver_iteration: unknown key (did you mean 'solver_iterations'?)"},
-        BadWorld{"jaw_open", "arm:\n  jaw_open: 2.0\n", ":2: arm.jaw_open: must not exceed the gripper joint's upper limit"}),
+        BadWorld{"jaw_open", "arm:\n  jaw_open: 2.0\n", ":2: arm.jaw_open: must not exceed the gripper joint's upper limit"},
+        BadWorld{"obstacle_builtin_name", "panel:\n  obstacles:\n    - {name: vehicle, mesh: " + kRoot + "/meshes/protective_bar.obj}\n",
+                 ":3: panel.obstacles.0.name: 'vehicle' names a built-in body"},
+        BadWorld{"obstacle_without_mesh", "panel:\n  obstacles:\n    - {name: bar}\n", ":3: panel.obstacles.0.mesh: missing"},
+        BadWorld{"obstacle_missing_mesh", "panel:\n  obstacles:\n    - {name: bar, mesh: nowhere.obj}\n",
+                 ":3: panel.obstacles.0.mesh: no such file"}),
     [](const ::testing::TestParamInfo<BadWorld>& info) { return std::string(info.param.name); });
 
 TEST(Info, AMissingWorldFileIsBadInput) {
