@@ -232,9 +232,9 @@ def write_urdf(links):
 
 # ---------------------------------------------------------------- the panel and its devices
 # Object frames (z into the panel) as worlds' defaults place them on the panel (src/model/world_spec.hpp).
-VALVE_pMo = pose((0.144, -0.17, 0.1018), (PI, -0.25, 0))
-HOTSTAB_pMo = pose((-0.1486, -0.17, 0.146), (PI, 0.55, 0))
-MARKER_PLATES = [pose((0.27, -0.17, 0.04), (-PI / 4, 0, 0)), pose((-0.26, -0.17, 0.04), (-PI / 4, 0, 0))]
+VALVE_pMo = pose((0.144, -0.17, 0.1018), (PI - 0.25, 0, PI / 2))
+HOTSTAB_pMo = pose((-0.1486, -0.17, 0.146), (0.55 - PI, 0, PI / 2))
+MARKER_PLATES = [pose((0.27, -0.08, 0.04), (-PI / 4, 0, 0)), pose((-0.26, -0.08, 0.04), (-PI / 4, 0, 0))]
 
 def panel():
     m = Mesh().box((-0.5, -0.4, -0.02), (0.5, 0.4, 0.0))        # 1.0 × 0.8 m board, front face at z = 0
@@ -246,8 +246,9 @@ def panel():
     return m
 
 def valve_handle():
-    # In the object frame: a T-bar 8 cm long (Ø 14 mm) across x at the front, on a 9 cm stem (Ø 20 mm).
-    m = Mesh().rod((-0.04, 0, 0.007), (0.04, 0, 0.007), 0.007)
+    # In the object frame: a T-bar 8 cm long (Ø 14 mm) across y at the front, on a 9 cm stem (Ø 20 mm).
+    # Closed, the bar lies level, across the jaws, which open up and down (the object's x is up).
+    m = Mesh().rod((0, -0.04, 0.007), (0, 0.04, 0.007), 0.007)
     m.cylinder(0.01, 0.007, 0.097)
     return m
 

@@ -13,7 +13,9 @@
 //   m  the gripper marker;  k  a marker beside a device (on the panel)
 //   p  panel (origin at the centre of the front face, z out of the face, y up)
 //   o  the manipulated object: the device frame in which task waypoints are written
-//      (origin at the front of the device, z pointing into the panel)
+//      (origin at the front of the device, z pointing into the panel, x up): the orientation the
+//      end-effector has when it grasps the device, jaws opening up and down, marker facing up
+//      toward the camera; the valve's T-bar lies along y
 //   v  valve,  h  hot-stab connector,  s  hot-stab socket
 // A position p_a is a point in frame a; names like `bPe` are not used: write `bMe.translation()`.
 #include <Eigen/Geometry>

@@ -156,7 +156,7 @@ bool Executive::reachWaypoint(const std::string& phase, const std::string& name,
       best = distance;
       bestTime = port_.time();
     }
-    const bool stalled = stallExit && distance < world_.spec.controller.waypointTolerance && port_.time() - bestTime > 1.0;
+    const bool stalled = stallExit && port_.time() - bestTime > 1.0;
     if (distance < tolerance || stalled) {
       port_.waypointReached(taskName(), name, robot_.endEffector());
       return end(true);

@@ -34,8 +34,8 @@ class Executive {
   // A step that takes no simulated time (planning runs between ticks): recorded as a phase.
   bool recordInstant(const std::string& phase, bool ok, const std::string& reason = "");
   // The Cartesian servo to a waypoint of the task (its offset along the believed object z).
-  // `stallExit`: also done when, within the normal tolerance, the end-effector stops advancing
-  // (pushing the connector home against its seat).
+  // `stallExit`: also done when the end-effector stops advancing for a second (pushing the
+  // connector home against its seat).
   bool reachWaypoint(const std::string& phase, const std::string& waypoint, double tolerance, bool stallExit = false);
   // Joint-space motion through a path of believed joints (an OMPL approach), then done.
   bool followPath(const std::string& phase, const std::vector<model::JointVector>& path);

@@ -38,7 +38,7 @@ bool valve(ProcedureContext& c) {
   const int wrist = c.world.arm.dof() - 1;
   if (!x.moveGripper("open_gripper", spec.valveGripper)) return false;
   x.stopObjectService();
-  if (!x.reachWaypoint("reach_manipulation", "manipulation", tolerance)) return false;
+  if (!x.reachWaypoint("reach_manipulation", "manipulation", spec.manipulationTolerance)) return false;
   const double start = c.robot.joints()[wrist];
   const bool byCurrent = spec.valveStop == model::ValveStopMode::Current;
   const double range = c.world.spec.panel.valve.range;
@@ -53,12 +53,12 @@ bool hotstab(ProcedureContext& c) {
   const double tolerance = spec.waypointTolerance;
   if (!x.moveGripper("open_gripper", spec.hotstabGripper)) return false;
   x.stopObjectService();
-  if (!x.reachWaypoint("reach_manipulation", "manipulation", tolerance)) return false;
+  if (!x.reachWaypoint("reach_manipulation", "manipulation", spec.manipulationTolerance)) return false;
   if (!x.moveGripper("close_gripper", 0.0)) return false;
-  if (!x.reachWaypoint("unplug", "unplug", tolerance)) return false;
-  // Plug 1 cm deeper than the grasp to push the connector past its detent: done when it stalls
-  // against the seat.
-  if (!x.reachWaypoint("plug", "plug", 0.5 * tolerance, true)) return false;
+  if (!x.reachWaypoint("unplug", "unplug", spec.manipulationTolerance)) return false;
+  // Plug 1 cm deeper than the grasp to push the connector past its detent: done when it gets
+  // there or stalls against the seat (the referee judges whether it is home).
+  if (!x.reachWaypoint("plug", "plug", spec.manipulationTolerance, true)) return false;
   if (!x.moveGripper("release", 1.0)) return false;
   return x.reachWaypoint("back_to_pre_manipulation", "pre_manipulation", tolerance);
 }

@@ -358,6 +358,7 @@ void readVision(YamlMap m, VisionSpec& v) {
 void readController(YamlMap m, ControllerSpec& c, Locations& where) {
   m.read("cartesian_gain", c.cartesianGain, Bound::positive());
   m.read("waypoint_tolerance", c.waypointTolerance, Bound::positive());
+  m.read("manipulation_tolerance", c.manipulationTolerance, Bound::positive());
   m.read("waypoint_timeout", c.waypointTimeout, Bound::positive());
   m.read("max_joint_velocity", c.maxJointVelocity, Bound::positive());
   m.read("damping", c.damping, Bound::nonNegative());

@@ -39,7 +39,7 @@ WorldSpec defaultWorldSpec(const std::filesystem::path& dataDir) {
   valve.name = "valve_marker";
   valve.attachedTo = "panel";
   valve.object = "valve";
-  valve.pose = core::makePose({0.27, -0.17, 0.04}, {-0.7853981633974483, 0.0, 0.0});
+  valve.pose = core::makePose({0.27, -0.08, 0.04}, {-0.7853981633974483, 0.0, 0.0});
   valve.size = 0.08;
   valve.quietZone = 0.015;  // the 110 mm plate of scripts/make_models.py
   valve.id = 1;
@@ -47,7 +47,7 @@ WorldSpec defaultWorldSpec(const std::filesystem::path& dataDir) {
   MarkerSpec hotstab = valve;
   hotstab.name = "hotstab_marker";
   hotstab.object = "hotstab";
-  hotstab.pose = core::makePose({-0.26, -0.17, 0.04}, {-0.7853981633974483, 0.0, 0.0});
+  hotstab.pose = core::makePose({-0.26, -0.08, 0.04}, {-0.7853981633974483, 0.0, 0.0});
   hotstab.id = 2;
   w.markers.push_back(hotstab);
   return w;

@@ -21,7 +21,7 @@ struct ValveSpec {
   // pMo: the valve's object frame on the panel (origin at the front of the handle, z along the
   // stem into the panel). The default faces the arm's slew axis, 14.3° off the panel normal: a
   // 4-DOF arm can only approach radially, so the real panel mounts each device that way.
-  core::Pose pMo = core::makePose({0.144, -0.17, 0.1018}, {3.141592653589793, -0.25, 0.0});
+  core::Pose pMo = core::makePose({0.144, -0.17, 0.1018}, {2.891592653589793, 0.0, 1.5707963267948966});
   MeshRef mesh;                    // handle and stem, in the object frame
   double mass = 0.3;               // kg, handle and stem
   double breakawayTorque = 0.6;    // N·m of static friction to overcome before it turns
@@ -33,14 +33,14 @@ struct ValveSpec {
   double range = 1.5707963267948966;  // rad from closed (0) to open, at the end stops
   double initialAngle = 0.0;       // rad; 0 is closed
   // Where the jaws must touch the valve to hold it (object frame): the T-bar.
-  Eigen::AlignedBox3d graspZone{core::Vec3(-0.045, -0.012, -0.005), core::Vec3(0.045, 0.012, 0.02)};
+  Eigen::AlignedBox3d graspZone{core::Vec3(-0.012, -0.045, -0.005), core::Vec3(0.012, 0.045, 0.02)};
 };
 
 // The hot-stab connector in its socket: prismatic along the object z axis.
 struct HotStabSpec {
   // pMo: object frame on the panel (origin at the front of the handle when seated, z into the
   // socket). Angled toward the slew axis like the valve.
-  core::Pose pMo = core::makePose({-0.1486, -0.17, 0.146}, {3.141592653589793, 0.55, 0.0});
+  core::Pose pMo = core::makePose({-0.1486, -0.17, 0.146}, {-2.591592653589793, 0.0, 1.5707963267948966});
   MeshRef connectorMesh;          // in the object frame, seated
   MeshRef socketMesh;             // receptacle housing, in the object frame
   double mass = 1.2;              // kg
@@ -170,7 +170,9 @@ struct ArmSpec {
   // vertical: its base z points down and its x backward (so the arm reaches forward).
   core::Pose aMb = core::makePose({0.6, 0.0, -0.55}, {0.0, 3.141592653589793, 0.0});
   std::vector<double> torqueLimit{60.0, 120.0, 80.0, 15.0};  // N·m per arm joint (estimates)
-  std::vector<double> torqueConstant{10.0, 10.0, 10.0, 1.0}; // N·m/A: current = torque / constant
+  // N·m/A: current = torque / constant. The wrist's 2 N·m/A makes turning the valve read about
+  // 0.4 A and its end stop 7.5 A (the 15 N·m limit): UJI's 1.0 A cut-off falls between them.
+  std::vector<double> torqueConstant{10.0, 10.0, 10.0, 2.0};
   double jawTorqueLimit = 10.0;                              // N·m
   // Jaw opening (rad) at gripper command 1; command 0 is 0 (jaws together). 31.5°, within the
   // driver's 0…45°: at the valve command (0.5) the 14 mm T-bar sits between the jaws with about
@@ -297,7 +299,10 @@ enum class ApproachMode { Planned, Direct };
 
 struct ControllerSpec {
   double cartesianGain = 0.5;      // 1/s on the translation error
-  double waypointTolerance = 0.02; // m
+  double waypointTolerance = 0.02; // m (UJI: 1.5–3 cm), for pre-manipulation and back to it
+  // m: for the waypoints where the gripper works (manipulation, unplug, plug). Stopping 2 cm short
+  // along the approach would leave the jaws barely over the handle.
+  double manipulationTolerance = 0.005;
   double waypointTimeout = 30.0;   // s of simulated time per waypoint
   double maxJointVelocity = 0.5;   // rad/s
   double damping = 0.02;           // of the pseudo-inverse

@@ -6,7 +6,9 @@ namespace panelsim::physics {
 
 namespace {
 constexpr double kTouchDistance = 1e-3;  // m: a contact point this close counts as touching
-constexpr double kClosing = 0.01;        // rad the jaw target must lie below the opening
+// rad the jaw target must lie below the opening for a closing command: more than the ~0.01 rad a
+// turning T-bar pushes the valve-opened jaws apart, so turning through contacts makes no grasp.
+constexpr double kClosing = 0.05;
 }
 
 Grasp::Grasp(VehicleArm& arm, btMultiBodyDynamicsWorld& dynamics, const model::PhysicsSpec& physics, double dt)

@@ -82,6 +82,7 @@ void Simulation::report(const Telemetry& telemetry) {
   row.baseDisplacement = truth.baseDisplacement;
   row.valveAngle = truth.valveAngle;
   row.connectorDepth = truth.connectorDepth;
+  row.grasp = truth.grasp;
   row.detections = measurements_.newFrame ? static_cast<int>(measurements_.detections.size()) : 0;
   rows_.push_back(std::move(row));
 }

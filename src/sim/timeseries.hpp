@@ -22,11 +22,12 @@ struct TimeseriesRow {
   double valveAngle = 0.0;
   double connectorDepth = 0.0;
   int detections = 0;            // markers detected in this tick's frame (0 without one)
+  model::GraspTarget grasp = model::GraspTarget::None;
 };
 
 // Columns: time, task, phase, true_<joint>, est_<joint>, cmd_<joint> (rad/s), true_jaw,
 // gripper_cmd, wrist_current_A, ee_error_m, base_dx_m, base_dy_m, base_dz_m, valve_angle_rad,
-// connector_depth_m, detections. Joint names are the URDF's.
+// connector_depth_m, detections, grasp (none, valve, hotstab). Joint names are the URDF's.
 void writeTimeseries(const std::filesystem::path& file, const model::ArmModel& arm, const std::vector<TimeseriesRow>& rows);
 
 }  // namespace panelsim::sim

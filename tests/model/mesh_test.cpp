@@ -16,7 +16,7 @@ TEST(Mesh, TheProjectMeshesAreClosedAndAtRealSize) {
   EXPECT_NEAR(box.max().x() - box.min().x(), 1.0, 1e-6);  // 1 × 0.8 m board
   EXPECT_NEAR(box.max().y() - box.min().y(), 0.8, 1e-6);
   const model::TriangleMesh valve = model::loadMesh({dir / "valve_handle.obj"});
-  EXPECT_NEAR(valve.bounds().max().x() - valve.bounds().min().x(), 0.08, 1e-6);  // the T-bar is 8 cm
+  EXPECT_NEAR(valve.bounds().max().y() - valve.bounds().min().y(), 0.08, 1e-6);  // the T-bar is 8 cm
   EXPECT_NEAR(valve.bounds().max().z(), 0.097, 1e-6);                               // on a 9 cm stem
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     const model::TriangleMesh m = model::loadMesh({entry.path()});
