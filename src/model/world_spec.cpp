@@ -34,7 +34,8 @@ WorldSpec defaultWorldSpec(const std::filesystem::path& dataDir) {
                         // a 50 mm marker errs by 5 cm at 1 m (tests/vision_loop)
   gripper.id = 0;
   w.markers.push_back(gripper);
-  // Object markers sit on plates beside each device, tilted 45° up toward the down-looking camera.
+  // Object markers sit on plates beside (valve) and below (hot-stab: clear of its socket and in the
+  // camera's view) each device, tilted 45° up toward the down-looking camera.
   MarkerSpec valve;
   valve.name = "valve_marker";
   valve.attachedTo = "panel";
@@ -47,7 +48,7 @@ WorldSpec defaultWorldSpec(const std::filesystem::path& dataDir) {
   MarkerSpec hotstab = valve;
   hotstab.name = "hotstab_marker";
   hotstab.object = "hotstab";
-  hotstab.pose = core::makePose({-0.26, -0.08, 0.04}, {-0.7853981633974483, 0.0, 0.0});
+  hotstab.pose = core::makePose({-0.149, -0.32, 0.04}, {-0.7853981633974483, 0.0, 0.0});
   hotstab.id = 2;
   w.markers.push_back(hotstab);
   return w;

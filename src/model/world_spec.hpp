@@ -314,7 +314,10 @@ struct ControllerSpec {
   // Valve turning (UJI's grasping code).
   ValveStopMode valveStop = ValveStopMode::Current;
   double wristVelocity = 0.7;     // rad/s
-  double rightLimit = 2.0;        // rad: turn right (open) at most this far
+  // rad: turn right (open) at most this far. UJI's code uses +2.0 for its valve; here the jaws at
+  // the valve gripper command turn about 0.35 rad freely before they meet the T-bar, so a 90° valve
+  // needs about 1.95 rad of wrist: the limit is 2.5 to leave room for its end stop.
+  double rightLimit = 2.5;
   double leftLimit = -1.0;        // rad
   double currentThreshold = 1.0;  // A on the wrist
   // Gripper commands, 0 closed to 1 open.

@@ -9,6 +9,7 @@ constexpr double kTouchDistance = 1e-3;  // m: a contact point this close counts
 // rad the jaw target must lie below the opening for a closing command: more than the ~0.01 rad a
 // turning T-bar pushes the valve-opened jaws apart, so turning through contacts makes no grasp.
 constexpr double kClosing = 0.05;
+constexpr double kOpening = 0.01;  // rad the target must lie above the opening to let go
 }
 
 Grasp::Grasp(VehicleArm& arm, btMultiBodyDynamicsWorld& dynamics, const model::PhysicsSpec& physics, double dt)
@@ -42,7 +43,7 @@ void Grasp::update() {
   const double jaw = arm_.jaw();
   if (constraint_) {
     // The grip lasts while the jaws squeeze: commanded open, they let go.
-    if (arm_.jawTarget() > jaw + kClosing) release();
+    if (arm_.jawTarget() > jaw + kOpening) release();
     return;
   }
   // Closing force: the gripper is commanded closed from where it is, and its motor presses.

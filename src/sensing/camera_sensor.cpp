@@ -20,8 +20,9 @@ CameraSensor::CameraSensor(std::shared_ptr<const model::World> world, const std:
       detector_(markers_, world_->spec.vision.detector),
       cornerModel_(markers_, camera_, world_->spec.vision),
       poses_(markers_, camera_, world_->spec.vision.detector),
-      imageNoise_(seed, "camera " + camera + " image noise"),
-      cornerNoise_(seed, "camera " + camera + " corner noise") {}
+      imageNoise_(seed, "camera " + camera + " image noise") {
+  for (std::size_t i = 0; i < markers_.size(); ++i) cornerNoise_.emplace_back(seed, "camera " + camera + " corner noise " + markers_.spec(i).name);
+}
 
 std::vector<model::MarkerDetection> CameraSensor::observe(const model::TrueState& state, const Visibility* visibility) {
   switch (mode_) {

@@ -50,7 +50,8 @@ class CameraSensor {
   MarkerDetector detector_;
   CornerModel cornerModel_;
   MarkerPoseEstimator poses_;
-  core::RandomStream imageNoise_, cornerNoise_;
+  core::RandomStream imageNoise_;
+  std::vector<core::RandomStream> cornerNoise_;  // one per marker
   cv::Mat image_;
   CornerSet corners_;
 };

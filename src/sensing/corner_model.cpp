@@ -11,7 +11,7 @@ constexpr double kNear = 0.02;  // m
 CornerModel::CornerModel(const MarkerSet& markers, const Camera& camera, const model::VisionSpec& vision)
     : markers_(&markers), camera_(&camera), vision_(vision), optics_(vision) {}
 
-CornerSet CornerModel::corners(const model::TrueState& state, const Visibility* visibility, core::RandomStream* noise) const {
+CornerSet CornerModel::corners(const model::TrueState& state, const Visibility* visibility, std::vector<core::RandomStream>* streams) const {
   CornerSet found;
   const core::Pose wMc = camera_->wMc(state.wMa);
   const core::Pose cMw = wMc.inverse();
@@ -49,6 +49,7 @@ CornerSet CornerModel::corners(const model::TrueState& state, const Visibility* 
       if (hidden) continue;
     }
     MarkerCorners out;
+    core::RandomStream* noise = streams ? &(*streams)[i] : nullptr;
     const cv::Point2d centre = 0.25 * (px[0] + px[1] + px[2] + px[3]);
     const double blur = optics_.blurSigma(cMm.translation().norm());
     const double nearLimit = std::pow(vision_.minMarkerPixels / side, 4);

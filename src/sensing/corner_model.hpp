@@ -19,8 +19,9 @@ class CornerModel {
  public:
   CornerModel(const MarkerSet& markers, const Camera& camera, const model::VisionSpec& vision);
 
-  // `noise` null: ideal mode (exact corners).
-  CornerSet corners(const model::TrueState& state, const Visibility* visibility, core::RandomStream* noise) const;
+  // `noise` null: ideal mode (exact corners). Otherwise one stream per marker (indexed like the
+  // MarkerSet), so whether one marker is in view never shifts another marker's noise.
+  CornerSet corners(const model::TrueState& state, const Visibility* visibility, std::vector<core::RandomStream>* noise) const;
 
  private:
   const MarkerSet* markers_;

@@ -31,13 +31,12 @@ inline void run(physics::PhysicsWorld& physics, double seconds) {
   physics.step(static_cast<int>(std::lround(seconds / physics.timeStep())));
 }
 
-// A joint posture that puts the tool at `offset` along the task object's z axis, tool z along
-// the object z and tool y along the object x (for the valve: the T-bar lies across the jaws).
+// A joint posture that puts the tool at `offset` along the task object's z axis, oriented as the
+// object frame (for the valve: the T-bar lies across the jaws).
 inline model::JointVector postureAt(const model::World& world, model::Task task, double offset) {
+  // The object frame is the grasp orientation (src/core/frames.hpp): jaws opening up and down.
   const core::Pose bMo = world.bMo(task);
-  core::Mat3 R;
-  R << -bMo.linear().col(1), bMo.linear().col(0), bMo.linear().col(2);
-  const model::IkResult r = model::solvePoseIk(world.arm, core::poseFromRt(R, world.waypointInBase(task, offset)),
+  const model::IkResult r = model::solvePoseIk(world.arm, core::poseFromRt(bMo.linear(), world.waypointInBase(task, offset)),
                                                world.initialArmPosture(task), &*world.analyticIk);
   return r.q;
 }

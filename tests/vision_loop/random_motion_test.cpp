@@ -19,11 +19,15 @@ TEST(RandomMotion, ControllerNeverWorseThanEncodersAndRecoversAfterALoss) {
     core::RandomStream rng(seed, "motion");
     model::WorldSpec spec = model::defaultWorldSpec(PANELSIM_SOURCE_DIR);
     spec.vision.mode = model::VisionMode::Corners;
-    // 3–5° offsets appear after the calibration and grow by a drift; the encoders are noisy.
+    // 3–5° offsets appear after the calibration and grow by a drift of 0.1–0.3°/s; the encoders
+    // are noisy. Shoulder and elbow err the same way (the case), so their tip errors add
+    // instead of cancelling: the claim is about an arm whose readings really are off, and the
+    // drift makes the 10 s loss build up an error that dwarfs one detection's.
+    const double armSign = rng.uniform() < 0.5 ? -1.0 : 1.0;
     for (int i = 0; i < 4; ++i) {
-      const double sign = rng.uniform() < 0.5 ? -1.0 : 1.0;
+      const double sign = i == 1 || i == 2 ? armSign : rng.uniform() < 0.5 ? -1.0 : 1.0;
       spec.arm.encoders.offset[i] = sign * rng.uniform(3, 5) * M_PI / 180;
-      spec.arm.encoders.drift[i] = sign * rng.uniform(0, 0.05) * M_PI / 180;
+      spec.arm.encoders.drift[i] = sign * rng.uniform(0.1, 0.3) * M_PI / 180;
     }
     spec.arm.encoders.noise = 0.0005;
     spec.arm.encoders.offsetTime = 0.5;
