@@ -48,7 +48,7 @@ WorldSpec defaultWorldSpec(const std::filesystem::path& dataDir) {
   MarkerSpec hotstab = valve;
   hotstab.name = "hotstab_marker";
   hotstab.object = "hotstab";
-  hotstab.pose = core::makePose({-0.149, -0.32, 0.04}, {-0.7853981633974483, 0.0, 0.0});
+  hotstab.pose = core::makePose({-0.149, -0.31, 0.04}, {-0.7853981633974483, 0.0, 0.0});
   hotstab.id = 2;
   w.markers.push_back(hotstab);
   return w;

@@ -25,9 +25,9 @@ TEST(Mesh, TheProjectMeshesAreClosedAndAtRealSize) {
 }
 
 TEST(Mesh, ScaleAndOriginApply) {
-  model::MeshRef ref{test::sourceDir() / "meshes" / "valve_handle.obj", 1000.0, core::makePose({1, 0, 0}, {0, 0, 0})};
+  model::MeshRef ref{test::sourceDir() / "meshes" / "valve_handle.obj", 1000.0, core::makePose({0, 1, 0}, {0, 0, 0})};
   const model::TriangleMesh m = model::loadMesh(ref);
-  EXPECT_NEAR(m.bounds().min().x(), 1.0 - 40.0, 1e-6);
+  EXPECT_NEAR(m.bounds().min().y(), 1.0 - 40.0, 1e-6);  // the 8 cm T-bar along y, in mm, moved 1 m
 }
 
 TEST(Mesh, LoadErrorsNameTheFileAndTheReason) {
