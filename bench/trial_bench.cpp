@@ -1,0 +1,40 @@
+// Whole trials of the intervention: simulated seconds per wall second, per vision mode.
+//   build/bench/trial_bench
+// Issue targets (valve trial on tank.yaml, one core): corners >= 50, image >= 10.
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+
+#include "mission/intervention.hpp"
+#include "model/world.hpp"
+
+using namespace panelsim;
+
+namespace {
+
+void trial(benchmark::State& state, const char* mode, std::vector<model::Task> tasks) {
+  const std::string root = PANELSIM_SOURCE_DIR;
+  const auto world = model::loadWorld(root + "/worlds/tank.yaml", root, {{"vision.mode", mode}});
+  double simulated = 0.0, wall = 0.0;
+  std::uint64_t seed = 1;
+  int failures = 0;
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    const mission::Intervention run = mission::runIntervention(world, tasks, seed++);
+    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    simulated += run.result.simulatedTime;
+    failures += !run.result.success();
+  }
+  state.counters["sim_s_per_wall_s"] = simulated / wall;
+  state.counters["sim_s_per_trial"] = simulated / state.iterations();
+  state.counters["failed_trials"] = failures;
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(trial, valve_corners, "corners", {model::Task::Valve})->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(trial, valve_image, "image", {model::Task::Valve})->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK_CAPTURE(trial, valve_ideal, "ideal", {model::Task::Valve})->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(trial, both_corners, "corners", {model::Task::Valve, model::Task::HotStab})->Unit(benchmark::kMillisecond)->Iterations(2);
+
+BENCHMARK_MAIN();
