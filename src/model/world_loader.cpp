@@ -398,6 +398,9 @@ void readPhysics(YamlMap m, PhysicsSpec& p) {
   m.read("gripper_gain", p.gripperGain, Bound::positive());
   m.read("grasp_min_torque", p.graspMinTorque, Bound::nonNegative());
   m.read("grasp_max_force", p.graspMaxForce, Bound::positive());
+  m.read("grasp_angular_stiffness", p.graspAngularStiffness, Bound::positive());
+  m.read("grasp_angular_damping", p.graspAngularDamping, Bound::nonNegative());
+  m.read("grasp_max_torque", p.graspMaxTorque, Bound::positive());
   m.read("capture_radius", p.captureRadius, Bound::positive());
   m.read("capture_angle", p.captureAngle, Bound{0.0, M_PI / 2, true});
   m.finish();

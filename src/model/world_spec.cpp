@@ -34,13 +34,14 @@ WorldSpec defaultWorldSpec(const std::filesystem::path& dataDir) {
                         // a 50 mm marker errs by 5 cm at 1 m (tests/vision_loop)
   gripper.id = 0;
   w.markers.push_back(gripper);
-  // Object markers sit on plates beside (valve) and below (hot-stab: clear of its socket and in the
-  // camera's view) each device, tilted 45° up toward the down-looking camera.
+  // Object markers sit on plates below each device (the valve's also 13 cm to its side, so its
+  // handle does not hide it), clear of the arm's way and of the hot-stab's socket, near the middle
+  // of the camera's view, tilted 45° up toward the camera.
   MarkerSpec valve;
   valve.name = "valve_marker";
   valve.attachedTo = "panel";
   valve.object = "valve";
-  valve.pose = core::makePose({0.27, -0.08, 0.04}, {-0.7853981633974483, 0.0, 0.0});
+  valve.pose = core::makePose({0.27, -0.24, 0.04}, {-0.7853981633974483, 0.0, 0.0});
   valve.size = 0.08;
   valve.quietZone = 0.015;  // the 110 mm plate of scripts/make_models.py
   valve.id = 1;

@@ -362,9 +362,17 @@ struct PhysicsSpec {
   double linkDragCoefficient = 1.0;  // current drag on arm links and devices (bounding-box areas)
   double gripperGain = 10.0;         // 1/s: jaw velocity = gain × (target − opening), capped
   double graspMinTorque = 0.3;       // N·m the jaw motor must press closed with to hold an object
-  double graspMaxForce = 1000.0;     // N (and N·m): beyond this a held object gives in the jaws
-  double captureRadius = 0.005;      // m: how far off the socket axis the probe tip may enter
-  double captureAngle = 0.08726646259971647;  // rad (5°): how far off the axis it may be tilted
+  double graspMaxForce = 1000.0;     // N: beyond this a held object slides in the jaws
+  // A held object pivots in the jaws about their grip point against a torsional spring-damper
+  // (the grip's compliance); beyond graspMaxTorque it turns in the jaws. This is what lets the
+  // socket steer a connector the 4-DOF arm holds a few degrees off the socket's axis.
+  double graspAngularStiffness = 40.0;  // N·m/rad
+  double graspAngularDamping = 2.0;     // N·m·s/rad
+  double graspMaxTorque = 6.0;          // N·m
+  // How far off the socket axis a free connector's probe may arrive and still enter: the
+  // receptacle's entry funnel.
+  double captureRadius = 0.012;                // m
+  double captureAngle = 0.17453292519943295;   // rad (10°)
 };
 
 struct WorldSpec {

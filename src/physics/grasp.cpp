@@ -63,20 +63,46 @@ void Grasp::hold(const Object& object) {
   const int palm = arm_.palmBody();
   const btTransform wMpalm = palm < 0 ? mb->getBaseWorldTransform() : mb->getLink(palm).m_cachedWorldTransform;
   const btTransform wMobject = object.device->body().getCenterOfMassTransform();
-  // Pivot at the object's centre of mass; frames that coincide now.
-  const btVector3 pivotInPalm = wMpalm.inverse() * wMobject.getOrigin();
-  const btMatrix3x3 frameInPalm = wMpalm.getBasis().transpose() * wMobject.getBasis();
-  constraint_ = std::make_unique<btMultiBodyFixedConstraint>(mb, palm, &object.device->body(), pivotInPalm, btVector3(0, 0, 0),
-                                                             frameInPalm, btMatrix3x3::getIdentity());
+  // The grip point: between the jaws.
+  const btVector3 grip = 0.5 * (arm_.collider(arm_.jawBody(0))->getWorldTransform().getOrigin() +
+                                arm_.collider(arm_.jawBody(1))->getWorldTransform().getOrigin());
+  constraint_ = std::make_unique<btMultiBodyPoint2Point>(mb, palm, &object.device->body(), wMpalm.inverse() * grip,
+                                                         wMobject.inverse() * grip);
   constraint_->setMaxAppliedImpulse(physics_.graspMaxForce * dt_);
   dynamics_.addMultiBodyConstraint(constraint_.get());
+  palmRobject_ = wMpalm.getBasis().transpose() * wMobject.getBasis();
+  lastError_ = core::Vec3::Zero();
+  heldObject_ = &object;
   held_ = object.target;
+}
+
+void Grasp::applyGripTorque() {
+  if (!constraint_) return;
+  btMultiBody* mb = arm_.multiBody();
+  const int palm = arm_.palmBody();
+  btRigidBody& body = heldObject_->device->body();
+  const btMatrix3x3 wRpalm = palm < 0 ? mb->getBaseWorldTransform().getBasis() : mb->getLink(palm).m_cachedWorldTransform.getBasis();
+  // The rotation (world frame) that takes the object from where the grip holds it to where it is;
+  // its rate of change, by difference over a step, is the relative angular velocity.
+  const Eigen::AngleAxisd error(toEigen(body.getCenterOfMassTransform().getBasis() * (wRpalm * palmRobject_).transpose()));
+  const core::Vec3 e = error.angle() * error.axis();
+  const core::Vec3 rate = (e - lastError_) / dt_;
+  lastError_ = e;
+  core::Vec3 torque = -physics_.graspAngularStiffness * e - physics_.graspAngularDamping * rate;
+  if (torque.norm() > physics_.graspMaxTorque) torque *= physics_.graspMaxTorque / torque.norm();
+  body.applyTorque(toBt(torque));
+  if (palm < 0) {
+    mb->addBaseTorque(toBt(core::Vec3(-torque)));
+  } else {
+    mb->addLinkTorque(palm, toBt(core::Vec3(-torque)));
+  }
 }
 
 void Grasp::release() {
   if (!constraint_) return;
   dynamics_.removeMultiBodyConstraint(constraint_.get());
   constraint_.reset();
+  heldObject_ = nullptr;
   held_ = model::GraspTarget::None;
 }
 

@@ -1,15 +1,17 @@
 #pragma once
 // Grasping. When both jaws touch an object inside its grasp zone while the gripper is commanded
-// to close and its motor presses closed (at least physics.grasp_min_torque), the object is held:
-// a fixed constraint is made between the palm and the object at their relative pose of that
-// moment, bounded by physics.grasp_max_force (beyond it the object gives in the jaws, and springs
-// back when the load drops). It is released as soon as the gripper is commanded to open from
-// where the jaws are: the grip lasts only while they squeeze. The jaws keep their contacts with
-// the held object, so they stay where they closed on it; jaws that close on nothing close fully.
+// to close and its motor presses closed (at least physics.grasp_min_torque), the object is held: a
+// ball constraint joins palm and object at the jaws' grip point (the midpoint of the two jaws'
+// centres of mass), bounded by physics.grasp_max_force, and a torsional spring-damper
+// (grasp_angular_stiffness, grasp_angular_damping, at most grasp_max_torque) holds the object's
+// orientation relative to the palm as it was at that moment. So a held connector follows the
+// hand, and a socket can still steer it to its axis when the arm holds it a few degrees off. It is
+// released as soon as the gripper is commanded to open from where the jaws are: the grip lasts
+// only while they squeeze. Jaws that close on nothing close fully.
 #include <memory>
 #include <vector>
 
-#include <BulletDynamics/Featherstone/btMultiBodyFixedConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyPoint2Point.h>
 
 #include "model/messages.hpp"
 #include "physics/device_body.hpp"
@@ -28,6 +30,8 @@ class Grasp {
   void addObject(model::GraspTarget target, DeviceBody& device, const Eigen::AlignedBox3d& zone);
   // After each step: makes or releases the hold.
   void update();
+  // Before each step: the grip's torsional spring-damper on a held object and, reacting, the palm.
+  void applyGripTorque();
   model::GraspTarget held() const { return held_; }
 
  private:
@@ -46,7 +50,10 @@ class Grasp {
   double dt_;
   std::vector<Object> objects_;
   model::GraspTarget held_ = model::GraspTarget::None;
-  std::unique_ptr<btMultiBodyFixedConstraint> constraint_;
+  std::unique_ptr<btMultiBodyPoint2Point> constraint_;
+  const Object* heldObject_ = nullptr;
+  btMatrix3x3 palmRobject_;  // the object's orientation in the palm's frame when it was gripped
+  core::Vec3 lastError_ = core::Vec3::Zero();
 };
 
 }  // namespace panelsim::physics

@@ -196,6 +196,7 @@ void PhysicsWorld::stepOnce() {
   s.arm->applyLoads(water, base);
   s.valve->beforeStep(water, density, s.valveTorque);
   s.hotstab->beforeStep(water, density, s.connectorForce);
+  s.grasp->applyGripTorque();
 
   s.dynamics.stepSimulation(s.dt, 0, s.dt);
 
