@@ -23,8 +23,8 @@ model::JointVector jointStep(const model::JointVector& q, const model::JointVect
 }
 
 constexpr double kJointGain = 2.0;         // 1/s, joint-space motions
-constexpr double kPathTolerance = 0.03;    // rad: close enough to a path point to head for the next
-constexpr double kPostureTolerance = 0.01; // rad: a posture is reached
+// rad: a path point (or a posture) counts as reached; the visual estimates scatter by ~0.01 rad.
+constexpr double kPathTolerance = 0.03;
 constexpr double kStall = 0.001;           // m of progress per second below which a push has stalled
 
 }  // namespace
@@ -173,7 +173,7 @@ bool Executive::followPath(const std::string& phase, const std::vector<model::Jo
   const double start = port_.time();
   std::string why;
   for (std::size_t k = 1; k < path.size(); ++k) {
-    const double tolerance = k + 1 == path.size() ? kPostureTolerance : kPathTolerance;
+    const double tolerance = kPathTolerance;
     while ((path[k] - robot_.joints()).cwiseAbs().maxCoeff() > tolerance) {
       if (timedOut(start, 2.0 * world_.spec.controller.waypointTimeout, why)) {
         return end(false, "path point " + std::to_string(k) + " of " + std::to_string(path.size() - 1) + ": " + why);

@@ -319,7 +319,10 @@ struct ControllerSpec {
   // needs about 1.95 rad of wrist: the limit is 2.5 to leave room for its end stop.
   double rightLimit = 2.5;
   double leftLimit = -1.0;        // rad
-  double currentThreshold = 1.0;  // A on the wrist
+  // A on the wrist. UJI's cut-off is 1.0 in its driver's units; here 2 A (4 N·m at the wrist's
+  // 2 N·m/A) lies between turning the valve (under 1 A, a docked base's sway included) and its
+  // end stop (7.5 A).
+  double currentThreshold = 2.0;
   // Gripper commands, 0 closed to 1 open.
   double valveGripper = 0.5;
   double hotstabGripper = 1.0;  // fully open: the 30 mm handle passes between the jaws (FACTS: 0.8–1.0)
@@ -364,11 +367,12 @@ struct PhysicsSpec {
   double graspMinTorque = 0.3;       // N·m the jaw motor must press closed with to hold an object
   double graspMaxForce = 1000.0;     // N: beyond this a held object slides in the jaws
   // A held object pivots in the jaws about their grip point against a torsional spring-damper
-  // (the grip's compliance); beyond graspMaxTorque it turns in the jaws. This is what lets the
-  // socket steer a connector the 4-DOF arm holds a few degrees off the socket's axis.
-  double graspAngularStiffness = 40.0;  // N·m/rad
+  // (the grip's compliance); beyond graspMaxTorque (the grip's friction) it turns in the jaws and
+  // stays turned. This is what lets the socket steer a connector the 4-DOF arm holds a few degrees
+  // off the socket's axis, and keeps it steered when it comes out.
+  double graspAngularStiffness = 200.0; // N·m/rad
   double graspAngularDamping = 2.0;     // N·m·s/rad
-  double graspMaxTorque = 6.0;          // N·m
+  double graspMaxTorque = 6.0;          // N·m: more than the held connector's weight about the grip
   // How far off the socket axis a free connector's probe may arrive and still enter: the
   // receptacle's entry funnel.
   double captureRadius = 0.012;                // m

@@ -2,13 +2,13 @@
 
 #include "physics/bullet_convert.hpp"
 
+#include <cmath>
+
 namespace panelsim::physics {
 
 namespace {
 constexpr double kTouchDistance = 1e-3;  // m: a contact point this close counts as touching
-// rad the jaw target must lie below the opening for a closing command: more than the ~0.01 rad a
-// turning T-bar pushes the valve-opened jaws apart, so turning through contacts makes no grasp.
-constexpr double kClosing = 0.05;
+constexpr double kClosing = 0.01;  // rad the jaw target must lie below the opening while closing
 constexpr double kOpening = 0.01;  // rad the target must lie above the opening to let go
 }
 
@@ -41,13 +41,20 @@ bool Grasp::jawTouches(const btCollisionObject* jaw, const Object& object) const
 
 void Grasp::update() {
   const double jaw = arm_.jaw();
+  // A grip needs a closing command: the gripper told to close further than before. An object that
+  // pushes jaws held open further apart (a T-bar turned through contacts, a swaying base) makes
+  // the motor press too, but is no grasp.
+  const double target = arm_.jawTarget();
+  if (target < lastTarget_ - 1e-9) closing_ = true;
+  if (target > lastTarget_ + 1e-9) closing_ = false;
+  lastTarget_ = target;
   if (constraint_) {
     // The grip lasts while the jaws squeeze: commanded open, they let go.
     if (arm_.jawTarget() > jaw + kOpening) release();
     return;
   }
   // Closing force: the gripper is commanded closed from where it is, and its motor presses.
-  if (arm_.jawBody(0) < 0 || arm_.jawTarget() > jaw - kClosing || arm_.jawTorque() > -physics_.graspMinTorque) return;
+  if (!closing_ || arm_.jawBody(0) < 0 || target > jaw - kClosing || arm_.jawTorque() > -physics_.graspMinTorque) return;
   const btCollisionObject* jaw1 = arm_.collider(arm_.jawBody(0));
   const btCollisionObject* jaw2 = arm_.collider(arm_.jawBody(1));
   for (const Object& object : objects_) {
@@ -85,7 +92,18 @@ void Grasp::applyGripTorque() {
   // The rotation (world frame) that takes the object from where the grip holds it to where it is;
   // its rate of change, by difference over a step, is the relative angular velocity.
   const Eigen::AngleAxisd error(toEigen(body.getCenterOfMassTransform().getBasis() * (wRpalm * palmRobject_).transpose()));
-  const core::Vec3 e = error.angle() * error.axis();
+  core::Vec3 e = error.angle() * error.axis();
+  // Past the grip's friction torque the object turns in the jaws and stays turned: the grip's
+  // reference follows, leaving the deflection the friction can hold.
+  const double slipAngle = physics_.graspMaxTorque / physics_.graspAngularStiffness;
+  if (e.norm() > slipAngle) {
+    const core::Vec3 slip = e - e.normalized() * slipAngle;
+    const core::Mat3 wRslip = Eigen::AngleAxisd(slip.norm(), slip.normalized()).toRotationMatrix();
+    // New reference: the old one turned by the slip (in the world frame), seen from the palm.
+    palmRobject_ = wRpalm.transpose() * toBt(core::Mat3(wRslip)) * wRpalm * palmRobject_;
+    e = e.normalized() * slipAngle;
+    lastError_ = e;
+  }
   const core::Vec3 rate = (e - lastError_) / dt_;
   lastError_ = e;
   core::Vec3 torque = -physics_.graspAngularStiffness * e - physics_.graspAngularDamping * rate;

@@ -1,10 +1,11 @@
 #pragma once
 // Grasping. When both jaws touch an object inside its grasp zone while the gripper is commanded
-// to close and its motor presses closed (at least physics.grasp_min_torque), the object is held: a
+// to close (its target lowered, and below the opening) and its motor presses closed (at least physics.grasp_min_torque), the object is held: a
 // ball constraint joins palm and object at the jaws' grip point (the midpoint of the two jaws'
 // centres of mass), bounded by physics.grasp_max_force, and a torsional spring-damper
 // (grasp_angular_stiffness, grasp_angular_damping, at most grasp_max_torque) holds the object's
-// orientation relative to the palm as it was at that moment. So a held connector follows the
+// orientation relative to the palm as it was at that moment; a load beyond that torque turns the
+// object in the jaws for good (the grip slips). So a held connector follows the
 // hand, and a socket can still steer it to its axis when the arm holds it a few degrees off. It is
 // released as soon as the gripper is commanded to open from where the jaws are: the grip lasts
 // only while they squeeze. Jaws that close on nothing close fully.
@@ -54,6 +55,8 @@ class Grasp {
   const Object* heldObject_ = nullptr;
   btMatrix3x3 palmRobject_;  // the object's orientation in the palm's frame when it was gripped
   core::Vec3 lastError_ = core::Vec3::Zero();
+  double lastTarget_ = 0.0;  // the jaw target at the last update
+  bool closing_ = false;     // the last change of the jaw target was a closing one
 };
 
 }  // namespace panelsim::physics
