@@ -1,11 +1,16 @@
 #include "physics/collision_shapes.hpp"
 
+#include <algorithm>
 #include <numeric>
 
+#include <BulletCollision/CollisionShapes/btBoxShape.h>
 #include <BulletCollision/CollisionShapes/btConvexHullShape.h>
+#include <BulletCollision/CollisionShapes/btCylinderShape.h>
+#include <LinearMath/btConvexHullComputer.h>
 #include <Eigen/Eigenvalues>
 
 #include "physics/bullet_convert.hpp"
+#include "physics/primitive_fit.hpp"
 
 namespace panelsim::physics {
 
@@ -37,15 +42,65 @@ std::vector<std::vector<int>> meshComponents(const model::TriangleMesh& mesh) {
   return components;
 }
 
-void addMeshHulls(const model::TriangleMesh& mesh, const core::Pose& cMm, double margin, btCompoundShape& compound,
-                  ShapeStore& store) {
-  for (const auto& component : meshComponents(mesh)) {
-    auto hull = std::make_unique<btConvexHullShape>();
-    for (int v : component) hull->addPoint(toBt(core::Vec3(mesh.vertices[v])), false);
-    hull->recalcLocalAabb();
-    hull->optimizeConvexHull();
-    hull->setMargin(margin);
-    compound.addChildShape(toBt(cMm), store.add(std::move(hull)));
+namespace {
+
+// A piece within this of a fitted primitive at every vertex is that primitive (the OBJ files carry
+// 1 µm; the generator's rotated pieces are off by a few µm).
+constexpr double kFitTolerance = 1e-5;  // m
+
+// The mesh vertices of a component that are vertices of its convex hull. Bullet's hull computer
+// works on an integer grid and returns its vertices rounded by ~10 µm: each is taken back to the
+// mesh vertex it came from.
+std::vector<core::Vec3> hullVertices(const model::TriangleMesh& mesh, const std::vector<int>& component) {
+  std::vector<double> coords;
+  for (int v : component) coords.insert(coords.end(), mesh.vertices[v].data(), mesh.vertices[v].data() + 3);
+  btConvexHullComputer hull;
+  hull.compute(coords.data(), 3 * sizeof(double), static_cast<int>(component.size()), 0.0, 0.0);
+  std::vector<core::Vec3> out;
+  for (int i = 0; i < hull.vertices.size(); ++i) {
+    const core::Vec3 h = toEigen(hull.vertices[i]);
+    const auto nearest = std::min_element(component.begin(), component.end(), [&](int a, int b) {
+      return (mesh.vertices[a] - h).squaredNorm() < (mesh.vertices[b] - h).squaredNorm();
+    });
+    out.push_back(mesh.vertices[*nearest]);
+  }
+  return out;
+}
+
+}  // namespace
+
+void addMeshShapes(const model::TriangleMesh& mesh, const core::Pose& cMm, double margin, btCompoundShape& compound,
+                   ShapeStore& store) {
+  const std::vector<std::vector<int>> components = meshComponents(mesh);
+  // The triangles' normals, per component: a cylinder's caps give its axis.
+  std::vector<int> componentOf(mesh.vertices.size(), -1);
+  for (std::size_t k = 0; k < components.size(); ++k)
+    for (int v : components[k]) componentOf[v] = static_cast<int>(k);
+  std::vector<std::vector<core::Vec3>> normals(components.size());
+  for (const auto& t : mesh.triangles) {
+    const core::Vec3 &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]], &c = mesh.vertices[t[2]];
+    normals[componentOf[t[0]]].push_back((b - a).cross(c - a));
+  }
+  for (std::size_t k = 0; k < components.size(); ++k) {
+    const std::vector<core::Vec3> points = hullVertices(mesh, components[k]);
+    // Bullet's primitives keep their margin inside the given extents: pass them grown by the
+    // margin so that, like the hull's, the surface lies a margin outside the piece.
+    if (const auto box = fitBox(points, kFitTolerance)) {
+      auto shape = std::make_unique<btBoxShape>(toBt(core::Vec3(box->halfExtents + core::Vec3::Constant(margin))));
+      shape->setMargin(margin);
+      compound.addChildShape(toBt(core::Pose(cMm * box->mMb)), store.add(std::move(shape)));
+    } else if (const auto cylinder = fitCylinder(points, normals[k], kFitTolerance)) {
+      const double r = cylinder->radius + margin;
+      auto shape = std::make_unique<btCylinderShapeZ>(btVector3(r, r, cylinder->halfLength + margin));
+      shape->setMargin(margin);
+      compound.addChildShape(toBt(core::Pose(cMm * cylinder->mMc)), store.add(std::move(shape)));
+    } else {
+      auto hull = std::make_unique<btConvexHullShape>();
+      for (const core::Vec3& p : points) hull->addPoint(toBt(p), false);
+      hull->recalcLocalAabb();
+      hull->setMargin(margin);
+      compound.addChildShape(toBt(cMm), store.add(std::move(hull)));
+    }
   }
 }
 

@@ -2,12 +2,16 @@
 // Collision shapes and mass properties from the project's triangle meshes.
 //
 // Shapes: each connected component of a mesh (the generator writes every box and cylinder as its
-// own closed piece) becomes one convex hull of its vertices; a body's pieces are gathered in a
-// compound. So a shape is a union of convex pieces, which is exact for the project's meshes except
-// the socket's tube, whose hull is a solid cylinder (the connector never touches its inside: in the
-// socket it runs on its prismatic joint, see hotstab.hpp). Every hull has the world's small
-// collision margin (Bullet's 4 cm default would swallow the 14 mm valve bar); the margin inflates
-// the hulls by that much.
+// own closed piece) becomes one convex piece, the convex hull of its vertices, and a body's pieces
+// are gathered in a compound. A piece whose hull is a box or a cylinder becomes that Bullet
+// primitive (primitive_fit.hpp says how they are recognised and how close a cylinder is); any
+// other stays a btConvexHullShape. Primitives collide far faster: box–box in closed form, and a
+// cylinder's support point in O(1) instead of a loop over its 40–50 hull vertices in every GJK
+// iteration. So a shape is a union of convex pieces, which is exact for the project's meshes
+// except the socket's tube, whose hull is a solid cylinder (the connector never touches its
+// inside: in the socket it runs on its prismatic joint, see hotstab.hpp). Every piece has the
+// world's small collision margin (Bullet's 4 cm default would swallow the 14 mm valve bar); the
+// margin inflates the pieces by that much.
 #include <memory>
 #include <vector>
 
@@ -35,9 +39,9 @@ class ShapeStore {
 // The connected components of a mesh (triangles sharing vertices), as lists of vertex indices.
 std::vector<std::vector<int>> meshComponents(const model::TriangleMesh& mesh);
 
-// Adds one convex hull per component of `mesh` (vertices in frame m) to `compound` (frame c),
-// placed by cMm.
-void addMeshHulls(const model::TriangleMesh& mesh, const core::Pose& cMm, double margin, btCompoundShape& compound,
+// Adds one convex piece per component of `mesh` (vertices in frame m) to `compound` (frame c),
+// placed by cMm: a box, a cylinder or a hull.
+void addMeshShapes(const model::TriangleMesh& mesh, const core::Pose& cMm, double margin, btCompoundShape& compound,
                   ShapeStore& store);
 
 // Mass properties of a closed mesh of uniform density.

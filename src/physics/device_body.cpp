@@ -15,7 +15,7 @@ DeviceBody::DeviceBody(const model::TriangleMesh& mesh, double mass, const core:
   const PrincipalInertia principal = principalInertia(properties);
   cMo_ = principal.frame.inverse();
   auto compound = std::make_unique<btCompoundShape>();
-  addMeshHulls(mesh, cMo_, physics.collisionMargin, *compound, shapes);
+  addMeshShapes(mesh, cMo_, physics.collisionMargin, *compound, shapes);
   btRigidBody::btRigidBodyConstructionInfo info(mass, nullptr, shapes.add(std::move(compound)), toBt(principal.diagonal));
   info.m_startWorldTransform = toBt(core::Pose(wMo * principal.frame));
   info.m_friction = std::sqrt(physics.contactFriction);

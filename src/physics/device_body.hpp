@@ -1,6 +1,6 @@
 #pragma once
 // A device on the panel (valve, hot-stab connector) as a Bullet rigid body built from its mesh:
-// uniform density, principal frame at the centre of mass, convex-hull pieces (collision_shapes.hpp).
+// uniform density, principal frame at the centre of mass, convex pieces (collision_shapes.hpp).
 // Devices are solid metal: their buoyancy is the water their mesh displaces.
 #include <memory>
 

@@ -19,7 +19,7 @@ HotStab::HotStab(const model::HotStabSpec& spec, const core::Pose& wMp, const mo
     : spec_(spec), physics_(physics), dynamics_(dynamics), device_(connectorMesh, spec.mass, wMp * spec.pMo, physics, shapes),
       wMs_(wMp * spec.pMo) {
   auto compound = std::make_unique<btCompoundShape>();
-  addMeshHulls(socketMesh, core::Pose::Identity(), physics.collisionMargin, *compound, shapes);
+  addMeshShapes(socketMesh, core::Pose::Identity(), physics.collisionMargin, *compound, shapes);
   socket_.setCollisionShape(shapes.add(std::move(compound)));
   socket_.setWorldTransform(toBt(wMs_));
   socket_.setFriction(std::sqrt(physics.contactFriction));

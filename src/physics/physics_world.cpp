@@ -59,7 +59,7 @@ struct PhysicsWorld::Scene {
     dt = 1.0 / world.spec.rates.physicsHz;
 
     auto panelShape = std::make_unique<btCompoundShape>();
-    addMeshHulls(world.panelMesh, core::Pose::Identity(), physics.collisionMargin, *panelShape, shapes);
+    addMeshShapes(world.panelMesh, core::Pose::Identity(), physics.collisionMargin, *panelShape, shapes);
     panel.setCollisionShape(shapes.add(std::move(panelShape)));
     panel.setWorldTransform(toBt(world.spec.panel.wMp));
     panel.setFriction(std::sqrt(physics.contactFriction));

@@ -126,11 +126,11 @@ VehicleArm::VehicleArm(const model::World& world, btMultiBodyDynamicsWorld& dyna
     for (int l = 0; l < nLinks; ++l) {
       if (bodyOfLink_[l] != k) continue;
       for (const auto& geometry : arm.links[l].collisions) {
-        addMeshHulls(geometry.mesh, bodyMlink_[l], physics.collisionMargin, *compound, shapes);
+        addMeshShapes(geometry.mesh, bodyMlink_[l], physics.collisionMargin, *compound, shapes);
         for (const auto& v : geometry.mesh.vertices) box.extend(bodyMlink_[l] * v);
       }
     }
-    if (k < 0) addMeshHulls(world.vehicleMesh, baseMa_, physics.collisionMargin, *compound, shapes);
+    if (k < 0) addMeshShapes(world.vehicleMesh, baseMa_, physics.collisionMargin, *compound, shapes);
     if (compound->getNumChildShapes() == 0) continue;
     auto collider = std::make_unique<btMultiBodyLinkCollider>(body_.get(), k);
     collider->setCollisionShape(shapes.add(std::move(compound)));
