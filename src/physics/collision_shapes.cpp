@@ -1,6 +1,7 @@
 #include "physics/collision_shapes.hpp"
 
 #include <algorithm>
+#include <map>
 #include <numeric>
 
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
@@ -14,32 +15,39 @@
 
 namespace panelsim::physics {
 
-std::vector<std::vector<int>> meshComponents(const model::TriangleMesh& mesh) {
-  std::vector<int> parent(mesh.vertices.size());
+std::vector<MeshPiece> meshComponents(const model::TriangleMesh& mesh) {
+  // Triangles are joined across shared edges: pieces that merely touch at a vertex (the
+  // connector's cylinders share their cap centres, which the loader merges) stay apart.
+  std::vector<int> parent(mesh.triangles.size());
   std::iota(parent.begin(), parent.end(), 0);
-  const auto root = [&](int v) {
-    while (parent[v] != v) v = parent[v] = parent[parent[v]];
-    return v;
+  const auto root = [&](int t) {
+    while (parent[t] != t) t = parent[t] = parent[parent[t]];
+    return t;
   };
-  for (const auto& t : mesh.triangles) {
-    parent[root(t[1])] = root(t[0]);
-    parent[root(t[2])] = root(t[0]);
-  }
-  std::vector<int> index(mesh.vertices.size(), -1);
-  std::vector<std::vector<int>> components;
-  std::vector<bool> used(mesh.vertices.size(), false);
-  for (const auto& t : mesh.triangles)
-    for (int v : t) used[v] = true;
-  for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
-    if (!used[v]) continue;  // a stray vertex carries no surface
-    const int r = root(static_cast<int>(v));
-    if (index[r] < 0) {
-      index[r] = static_cast<int>(components.size());
-      components.emplace_back();
+  std::map<std::pair<int, int>, int> edgeOwner;
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    for (int e = 0; e < 3; ++e) {
+      const int a = mesh.triangles[t][e], b = mesh.triangles[t][(e + 1) % 3];
+      const auto [it, fresh] = edgeOwner.emplace(std::minmax(a, b), static_cast<int>(t));
+      if (!fresh) parent[root(static_cast<int>(t))] = root(it->second);
     }
-    components[index[r]].push_back(static_cast<int>(v));
   }
-  return components;
+  std::vector<int> index(mesh.triangles.size(), -1);
+  std::vector<MeshPiece> pieces;
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const int r = root(static_cast<int>(t));
+    if (index[r] < 0) {
+      index[r] = static_cast<int>(pieces.size());
+      pieces.emplace_back();
+    }
+    pieces[index[r]].triangles.push_back(static_cast<int>(t));
+  }
+  for (MeshPiece& piece : pieces) {
+    for (int t : piece.triangles) piece.vertices.insert(piece.vertices.end(), mesh.triangles[t].begin(), mesh.triangles[t].end());
+    std::sort(piece.vertices.begin(), piece.vertices.end());
+    piece.vertices.erase(std::unique(piece.vertices.begin(), piece.vertices.end()), piece.vertices.end());
+  }
+  return pieces;
 }
 
 namespace {
@@ -71,25 +79,21 @@ std::vector<core::Vec3> hullVertices(const model::TriangleMesh& mesh, const std:
 
 void addMeshShapes(const model::TriangleMesh& mesh, const core::Pose& cMm, double margin, btCompoundShape& compound,
                    ShapeStore& store) {
-  const std::vector<std::vector<int>> components = meshComponents(mesh);
-  // The triangles' normals, per component: a cylinder's caps give its axis.
-  std::vector<int> componentOf(mesh.vertices.size(), -1);
-  for (std::size_t k = 0; k < components.size(); ++k)
-    for (int v : components[k]) componentOf[v] = static_cast<int>(k);
-  std::vector<std::vector<core::Vec3>> normals(components.size());
-  for (const auto& t : mesh.triangles) {
-    const core::Vec3 &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]], &c = mesh.vertices[t[2]];
-    normals[componentOf[t[0]]].push_back((b - a).cross(c - a));
-  }
-  for (std::size_t k = 0; k < components.size(); ++k) {
-    const std::vector<core::Vec3> points = hullVertices(mesh, components[k]);
+  for (const MeshPiece& piece : meshComponents(mesh)) {
+    const std::vector<core::Vec3> points = hullVertices(mesh, piece.vertices);
+    // The triangles' normals: a cylinder's caps give its axis.
+    std::vector<core::Vec3> normals;
+    for (int t : piece.triangles) {
+      const auto& v = mesh.triangles[t];
+      normals.push_back((mesh.vertices[v[1]] - mesh.vertices[v[0]]).cross(mesh.vertices[v[2]] - mesh.vertices[v[0]]));
+    }
     // Bullet's primitives keep their margin inside the given extents: pass them grown by the
     // margin so that, like the hull's, the surface lies a margin outside the piece.
     if (const auto box = fitBox(points, kFitTolerance)) {
       auto shape = std::make_unique<btBoxShape>(toBt(core::Vec3(box->halfExtents + core::Vec3::Constant(margin))));
       shape->setMargin(margin);
       compound.addChildShape(toBt(core::Pose(cMm * box->mMb)), store.add(std::move(shape)));
-    } else if (const auto cylinder = fitCylinder(points, normals[k], kFitTolerance)) {
+    } else if (const auto cylinder = fitCylinder(points, normals, kFitTolerance)) {
       const double r = cylinder->radius + margin;
       auto shape = std::make_unique<btCylinderShapeZ>(btVector3(r, r, cylinder->halfLength + margin));
       shape->setMargin(margin);

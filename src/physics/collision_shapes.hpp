@@ -1,8 +1,9 @@
 #pragma once
 // Collision shapes and mass properties from the project's triangle meshes.
 //
-// Shapes: each connected component of a mesh (the generator writes every box and cylinder as its
-// own closed piece) becomes one convex piece, the convex hull of its vertices, and a body's pieces
+// Shapes: each closed piece of a mesh (the generator writes every box and cylinder as its own;
+// pieces are joined by shared edges, not by a shared vertex such as the cap centre two stacked
+// cylinders have in common) becomes one convex piece, the convex hull of its vertices, and a body's pieces
 // are gathered in a compound. A piece whose hull is a box or a cylinder becomes that Bullet
 // primitive (primitive_fit.hpp says how they are recognised and how close a cylinder is); any
 // other stays a btConvexHullShape. Primitives collide far faster: box–box in closed form, and a
@@ -36,8 +37,12 @@ class ShapeStore {
   std::vector<std::unique_ptr<btCollisionShape>> shapes_;
 };
 
-// The connected components of a mesh (triangles sharing vertices), as lists of vertex indices.
-std::vector<std::vector<int>> meshComponents(const model::TriangleMesh& mesh);
+// The closed pieces of a mesh: its triangles connected across shared edges, with their vertices.
+struct MeshPiece {
+  std::vector<int> triangles;
+  std::vector<int> vertices;  // sorted
+};
+std::vector<MeshPiece> meshComponents(const model::TriangleMesh& mesh);
 
 // Adds one convex piece per component of `mesh` (vertices in frame m) to `compound` (frame c),
 // placed by cMm: a box, a cylinder or a hull.

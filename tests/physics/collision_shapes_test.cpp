@@ -59,11 +59,10 @@ TEST(CollisionShapes, EveryGeneratedPieceIsABoxOrACylinderWithTheSurfaceOfItsHul
     physics::ShapeStore store;
     btCompoundShape compound;
     physics::addMeshShapes(*m.mesh, core::Pose::Identity(), kMargin, compound, store);
-    const std::vector<std::vector<int>> components = physics::meshComponents(*m.mesh);
+    const std::vector<physics::MeshPiece> components = physics::meshComponents(*m.mesh);
     ASSERT_EQ(compound.getNumChildShapes(), static_cast<int>(components.size())) << m.name;
     for (int k = 0; k < compound.getNumChildShapes(); ++k) {
       const int type = compound.getChildShape(k)->getShapeType();
-      if (m.name == "connector" && type == CONVEX_HULL_SHAPE_PROXYTYPE) continue;  // its three cylinders share cap centres
       ASSERT_TRUE(type == BOX_SHAPE_PROXYTYPE || type == CYLINDER_SHAPE_PROXYTYPE) << m.name << " piece " << k << " stayed a hull";
       double slack = 1e-5;
       if (type == BOX_SHAPE_PROXYTYPE) {
@@ -74,7 +73,7 @@ TEST(CollisionShapes, EveryGeneratedPieceIsABoxOrACylinderWithTheSurfaceOfItsHul
         slack += cylinder->getHalfExtentsWithoutMargin().x() * (1.0 - std::cos(M_PI / physics::kMinCylinderSegments));
       }
       btConvexHullShape hull;
-      for (int v : components[k]) hull.addPoint(toBt(core::Vec3(m.mesh->vertices[v])), false);
+      for (int v : components[k].vertices) hull.addPoint(toBt(core::Vec3(m.mesh->vertices[v])), false);
       hull.recalcLocalAabb();
       hull.setMargin(kMargin);
       for (int i = 0; i < 300; ++i) {
@@ -88,6 +87,26 @@ TEST(CollisionShapes, EveryGeneratedPieceIsABoxOrACylinderWithTheSurfaceOfItsHul
   }
   EXPECT_GT(boxes, 10);
   EXPECT_GT(cylinders, 8);
+}
+
+TEST(CollisionShapes, PiecesTouchingAtAVertexStayApart) {
+  // The connector's handle, collar and probe share their cap centres (the loader merges equal
+  // vertices): three cylinders, not the hull of the three.
+  const auto world = test::loadWorld("tank.yaml");
+  const auto pieces = physics::meshComponents(world->connectorMesh);
+  ASSERT_EQ(pieces.size(), 3u);
+  physics::ShapeStore store;
+  btCompoundShape compound;
+  physics::addMeshShapes(world->connectorMesh, core::Pose::Identity(), kMargin, compound, store);
+  std::vector<double> radii;
+  for (int k = 0; k < compound.getNumChildShapes(); ++k) {
+    ASSERT_EQ(compound.getChildShape(k)->getShapeType(), CYLINDER_SHAPE_PROXYTYPE);
+    radii.push_back(static_cast<const btCylinderShapeZ*>(compound.getChildShape(k))->getHalfExtentsWithoutMargin().x());
+  }
+  std::sort(radii.begin(), radii.end());
+  EXPECT_NEAR(radii[0], 0.015, 1e-5);
+  EXPECT_NEAR(radii[1], 0.015, 1e-5);
+  EXPECT_NEAR(radii[2], 0.025, 1e-5);
 }
 
 TEST(CollisionShapes, APieceThatIsNeitherBoxNorCylinderStaysItsHull) {
