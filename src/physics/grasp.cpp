@@ -65,6 +65,18 @@ void Grasp::update() {
   }
 }
 
+void Grasp::setGripperContacts(btCollisionObject& object, bool enabled) {
+  btOverlappingPairCache* pairs = dynamics_.getBroadphase()->getOverlappingPairCache();
+  for (const int body : {arm_.palmBody(), arm_.jawBody(0), arm_.jawBody(1)}) {
+    btCollisionObject* part = arm_.collider(body);
+    if (!part) continue;
+    part->setIgnoreCollisionCheck(&object, !enabled);
+    object.setIgnoreCollisionCheck(part, !enabled);
+    // The pair's contact manifold would otherwise keep its last points, and the solver push them.
+    if (!enabled) pairs->removeOverlappingPair(part->getBroadphaseHandle(), object.getBroadphaseHandle(), dynamics_.getDispatcher());
+  }
+}
+
 void Grasp::hold(const Object& object) {
   btMultiBody* mb = arm_.multiBody();
   const int palm = arm_.palmBody();
@@ -78,9 +90,12 @@ void Grasp::hold(const Object& object) {
   constraint_->setMaxAppliedImpulse(physics_.graspMaxForce * dt_);
   dynamics_.addMultiBodyConstraint(constraint_.get());
   palmRobject_ = wMpalm.getBasis().transpose() * wMobject.getBasis();
-  lastError_ = core::Vec3::Zero();
   heldObject_ = &object;
   held_ = object.target;
+  // The grip stands for the jaws' contacts with what they hold: jaws pressing a cylinder between
+  // their converging faces would lever it in the grip without end.
+  setGripperContacts(object.device->body(), false);
+  arm_.setJawStop(arm_.jaw());
 }
 
 void Grasp::applyGripTorque() {
@@ -102,11 +117,15 @@ void Grasp::applyGripTorque() {
     // New reference: the old one turned by the slip (in the world frame), seen from the palm.
     palmRobject_ = wRpalm.transpose() * toBt(core::Mat3(wRslip)) * wRpalm * palmRobject_;
     e = e.normalized() * slipAngle;
-    lastError_ = e;
   }
-  const core::Vec3 rate = (e - lastError_) / dt_;
-  lastError_ = e;
-  core::Vec3 torque = -physics_.graspAngularStiffness * e - physics_.graspAngularDamping * rate;
+  // Implicit in the step: the torque that the spring and damper would exert at the step's end, so
+  // the grip is stable whatever the object's inertia (a connector's roll inertia, ~1e-4 kg·m², met
+  // with 2 N·m·s/rad explicitly would reverse its spin every millisecond). The palm, on the arm,
+  // counts as much the heavier.
+  const double k = physics_.graspAngularStiffness, b = k * dt_ + physics_.graspAngularDamping;
+  const core::Vec3 omega = toEigen(body.getAngularVelocity()) - arm_.bodyOmega(palm);
+  const core::Mat3 invInertia = toEigen(body.getInvInertiaTensorWorld());
+  core::Vec3 torque = (core::Mat3::Identity() + b * dt_ * invInertia).lu().solve(core::Vec3(-k * e - b * omega));
   if (torque.norm() > physics_.graspMaxTorque) torque *= physics_.graspMaxTorque / torque.norm();
   body.applyTorque(toBt(torque));
   if (palm < 0) {
@@ -120,6 +139,8 @@ void Grasp::release() {
   if (!constraint_) return;
   dynamics_.removeMultiBodyConstraint(constraint_.get());
   constraint_.reset();
+  setGripperContacts(heldObject_->device->body(), true);
+  arm_.clearJawStop();
   heldObject_ = nullptr;
   held_ = model::GraspTarget::None;
 }

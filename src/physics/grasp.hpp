@@ -8,7 +8,9 @@
 // object in the jaws for good (the grip slips). So a held connector follows the
 // hand, and a socket can still steer it to its axis when the arm holds it a few degrees off. It is
 // released as soon as the gripper is commanded to open from where the jaws are: the grip lasts
-// only while they squeeze. Jaws that close on nothing close fully.
+// only while they squeeze. While an object is held, the palm and jaws do not collide with it (the
+// grip stands for those contacts) and the jaws stay at the opening they gripped at. Jaws that
+// close on nothing close fully.
 #include <memory>
 #include <vector>
 
@@ -43,6 +45,8 @@ class Grasp {
   };
   bool jawTouches(const btCollisionObject* jaw, const Object& object) const;
   void hold(const Object& object);
+  // Contacts between the gripper (palm and jaws) and an object, off while it is held.
+  void setGripperContacts(btCollisionObject& object, bool enabled);
   void release();
 
   VehicleArm& arm_;
@@ -54,7 +58,6 @@ class Grasp {
   std::unique_ptr<btMultiBodyPoint2Point> constraint_;
   const Object* heldObject_ = nullptr;
   btMatrix3x3 palmRobject_;  // the object's orientation in the palm's frame when it was gripped
-  core::Vec3 lastError_ = core::Vec3::Zero();
   double lastTarget_ = 0.0;  // the jaw target at the last update
   bool closing_ = false;     // the last change of the jaw target was a closing one
 };

@@ -270,7 +270,7 @@ void VehicleArm::applyLoads(const core::Vec3& water, const Wrench& baseLoad) {
   if (jawMotor_) {
     const model::Joint& gripper = world_.arm.joints[world_.arm.gripperJoint];
     const double vmax = gripper.maxVelocity > 0.0 ? gripper.maxVelocity : 1.0;
-    jawMotor_->setVelocityTarget(std::clamp(physics.gripperGain * (jawTarget_ - jaw()), -vmax, vmax));
+    jawMotor_->setVelocityTarget(std::clamp(physics.gripperGain * (std::max(jawTarget_, jawStop_) - jaw()), -vmax, vmax));
   }
   const double density = world_.spec.current.waterDensity;
   for (int k = 0; k < body_->getNumLinks(); ++k) {
@@ -339,6 +339,7 @@ core::Vec3 VehicleArm::vehicleVelocity() const {
 }
 
 core::Vec3 VehicleArm::vehicleAngularVelocity() const { return toEigen(body_->getBaseOmega()); }
+core::Vec3 VehicleArm::bodyOmega(int body) const { return body < 0 ? vehicleAngularVelocity() : linkOmega_[body]; }
 
 model::JointVector VehicleArm::q() const {
   model::JointVector out(world_.arm.dof());
@@ -373,6 +374,8 @@ int VehicleArm::palmBody() const {
 const btCollisionObject* VehicleArm::collider(int body) const {
   return body < 0 ? baseCollider_.get() : colliders_[body].get();
 }
+
+btCollisionObject* VehicleArm::collider(int body) { return body < 0 ? baseCollider_.get() : colliders_[body].get(); }
 
 double VehicleArm::armNetWeight() const {
   double w = 0.0;

@@ -10,6 +10,7 @@
 //     arm.jaw_torque_limit; a mimic joint follows its source through a gear constraint;
 //   - the motor torque of each joint is what the joint's current sensor measures.
 // Base mass = vehicle mass + added mass (isotropic, linear axes); its inertia the vehicle's.
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -63,9 +64,14 @@ class VehicleArm {
   core::Pose wMa() const;
   core::Vec3 vehicleVelocity() const;  // at the vehicle origin, world
   core::Vec3 vehicleAngularVelocity() const;
+  core::Vec3 bodyOmega(int body) const;  // angular velocity of a body (−1: the base), world
   model::JointVector q() const, qdot() const, torque() const;
   double jaw() const, jawVelocity() const, jawTorque() const;
   double jawTarget() const { return jawTarget_; }  // the opening the gripper servoes to
+  // A held object stops the jaws where they gripped it (the grip replaces their contacts with it):
+  // the servo goes no further closed than `opening`. Cleared by clearJawStop().
+  void setJawStop(double opening) { jawStop_ = opening; }
+  void clearJawStop() { jawStop_ = -std::numeric_limits<double>::infinity(); }
   core::Pose wMl(int urdfLink) const;  // every URDF link
   // Net weight of the arm (N, pulling down) and where it acts in the vehicle frame, at the
   // current posture: what the vehicle's trim must carry.
@@ -80,6 +86,7 @@ class VehicleArm {
   int palmBody() const;  // the body carrying the jaws' hinges
   int jawBody(int which) const { return jawBodies_[which]; }  // the gripper link, then its mimic
   const btCollisionObject* collider(int body) const;
+  btCollisionObject* collider(int body);
   bool fixedBase() const { return body_->hasFixedBase(); }
 
  private:
@@ -117,6 +124,7 @@ class VehicleArm {
   btAlignedObjectArray<btVector3> scratchOrigins_;
   core::Pose baseMa_ = core::Pose::Identity();  // vehicle frame in the base's com frame
   double jawTarget_ = 0.0;
+  double jawStop_ = -std::numeric_limits<double>::infinity();
   bool stepped_ = false;
 };
 
