@@ -331,7 +331,7 @@ core::Pose VehicleArm::bodyPose(int body) const {
   return body < 0 ? toEigen(body_->getBaseWorldTransform()) : linkPose_[body];
 }
 
-core::Pose VehicleArm::wMa() const { return bodyPose(-1) * baseMa_.inverse(); }
+core::Pose VehicleArm::wMa() const { return bodyPose(-1) * baseMa_; }
 
 core::Vec3 VehicleArm::vehicleVelocity() const {
   const core::Vec3 com = toEigen(body_->getBasePos());

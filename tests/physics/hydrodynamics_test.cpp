@@ -2,6 +2,7 @@
 // stiffness predict, rocked by a scripted perturbation.
 #include <gtest/gtest.h>
 
+#include "model/kinematics.hpp"
 #include "physics/hydrodynamics.hpp"
 #include "physics/test_support.hpp"
 
@@ -17,6 +18,12 @@ TEST(Dock, WithNoCurrentTheDockedBaseStaysAtRest) {
   EXPECT_LT(s.baseDisplacement.norm(), 1e-4);
   EXPECT_LT(s.vehicleTwist.norm(), 1e-4);
   EXPECT_LT(core::rotationAngleBetween(s.wMa.linear(), world->spec.vehicle.wMa.linear()), 1e-4);
+  // Where the dock holds it: the arm's links are where the kinematics put them from the rest pose.
+  std::vector<core::Pose> bMl;
+  model::linkPoses(world->arm, s.q, s.jaw, bMl);
+  for (std::size_t l = 0; l < bMl.size(); ++l) {
+    EXPECT_LT((s.wMl[l].translation() - (world->wMb() * bMl[l]).translation()).norm(), 1e-3) << world->arm.links[l].name;
+  }
 }
 
 TEST(Dock, ASteadyCurrentDisplacesTheBaseByDragOverStiffness) {

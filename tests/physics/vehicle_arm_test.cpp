@@ -27,6 +27,7 @@ TEST(VehicleArm, LinkPosesAgreeWithTheModelsKinematics) {
       EXPECT_LT((s.wMl[l].translation() - expected.translation()).norm(), 1e-9) << world->arm.links[l].name;
       EXPECT_LT(core::rotationAngleBetween(s.wMl[l].linear(), expected.linear()), 1e-9) << world->arm.links[l].name;
     }
+    EXPECT_LT((s.wMa.translation() - world->spec.vehicle.wMa.translation()).norm(), 1e-12);
     EXPECT_NEAR(s.jaw, jaw, 1e-12);
     for (int i = 0; i < world->arm.dof(); ++i) EXPECT_NEAR(s.q[i], q[i], 1e-12);
   }
