@@ -2,6 +2,8 @@
 
 #include <cstdlib>
 
+#include "core/error.hpp"
+
 namespace panelsim::cli {
 
 std::filesystem::path dataDir() {
@@ -12,6 +14,22 @@ std::filesystem::path dataDir() {
 std::filesystem::path worldPath(const std::string& argument) {
   if (argument.empty()) return dataDir() / "worlds" / "tank.yaml";
   return argument;
+}
+
+void addSetOption(CLI::App& command, std::vector<std::string>& sets) {
+  command.add_option("--set", sets,
+                     "Override a world key, as a study factor does: --set physics.capture_radius=0.02\n"
+                     "(repeatable; unknown keys and bad values are errors)");
+}
+
+std::vector<model::Override> parseSets(const std::vector<std::string>& sets) {
+  std::vector<model::Override> overrides;
+  for (const std::string& set : sets) {
+    const auto equals = set.find('=');
+    if (equals == std::string::npos || equals == 0) throw core::InputError("--set '" + set + "': expected KEY=VALUE, e.g. current.speed=0.3");
+    overrides.emplace_back(set.substr(0, equals), set.substr(equals + 1));
+  }
+  return overrides;
 }
 
 }  // namespace panelsim::cli

@@ -2,6 +2,11 @@
 // What the subcommands share: where the project's data lives and how a world argument is found.
 #include <filesystem>
 #include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "model/world.hpp"
 
 namespace panelsim::cli {
 
@@ -11,5 +16,11 @@ std::filesystem::path dataDir();
 
 // A world argument: a path as given, or, when empty, the default world worlds/tank.yaml.
 std::filesystem::path worldPath(const std::string& argument);
+
+// The repeatable --set KEY=VALUE option: world keys overridden from the command line, by the
+// key paths a study file's factors use.
+void addSetOption(CLI::App& command, std::vector<std::string>& sets);
+// Those options as overrides; one without '=' or without a key is an InputError.
+std::vector<model::Override> parseSets(const std::vector<std::string>& sets);
 
 }  // namespace panelsim::cli

@@ -144,9 +144,11 @@ void addInfoCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("info", "Print a world's model: arm joints, limits and masses, cameras, markers, and every\n"
                                          "task waypoint in the arm base frame with whether the arm can reach it.");
   auto world = std::make_shared<std::string>();
+  auto sets = std::make_shared<std::vector<std::string>>();
   cmd->add_option("world", *world, "World file (YAML); default: worlds/tank.yaml");
-  cmd->callback([world] {
-    const auto w = model::loadWorld(worldPath(*world), dataDir());
+  addSetOption(*cmd, *sets);
+  cmd->callback([world, sets] {
+    const auto w = model::loadWorld(worldPath(*world), dataDir(), parseSets(*sets));
     std::printf("world: %s (%s)\n", w->spec.name.c_str(), worldPath(*world).c_str());
     printArm(*w);
     printScene(*w);

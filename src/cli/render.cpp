@@ -1,6 +1,6 @@
 // panelsim render [WORLD] --out FILE.png: one camera frame of the world, as image mode renders it.
-// Until the simulator exists the arm stands still in a task's initial posture (a state made from
-// kinematics alone, nothing occluding); the lead wires `--at SECONDS` to the simulated state.
+// The arm stands still in a task's initial posture, a state made from kinematics alone (no physics
+// is stepped): the view the visual kinematic controller initialises from.
 #include <cstdio>
 
 #include "cli/commands.hpp"
@@ -16,6 +16,7 @@ void addRenderCommand(CLI::App& app) {
   struct Options {
     std::string world, camera = "arm_camera", task = "valve", out;
     std::uint64_t seed = 1;
+    std::vector<std::string> sets;
   };
   auto o = std::make_shared<Options>();
   cmd->add_option("world", o->world, "World file (YAML); default: worlds/tank.yaml");
@@ -23,8 +24,9 @@ void addRenderCommand(CLI::App& app) {
   cmd->add_option("--task", o->task, "Initial posture of this task: valve or hotstab")->check(CLI::IsMember({"valve", "hotstab"}))->capture_default_str();
   cmd->add_option("--seed", o->seed, "Seed of the image noise")->capture_default_str();
   cmd->add_option("--out", o->out, "PNG file to write")->required();
+  addSetOption(*cmd, o->sets);
   cmd->callback([o] {
-    const auto world = model::loadWorld(worldPath(o->world), dataDir());
+    const auto world = model::loadWorld(worldPath(o->world), dataDir(), parseSets(o->sets));
     const model::Task task = o->task == "valve" ? model::Task::Valve : model::Task::HotStab;
     sensing::CameraSensor sensor(world, o->camera, o->seed);
     sensor.setMode(model::VisionMode::Image);

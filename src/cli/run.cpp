@@ -21,6 +21,7 @@ struct RunArgs {
   std::string vision;
   std::string out = "panelsim-run";
   double timeLimit = 600.0;
+  std::vector<std::string> sets;
 };
 
 nlohmann::json toJson(const mission::TrialResult& r, const RunArgs& a, const std::string& world) {
@@ -73,8 +74,9 @@ void addRunCommand(CLI::App& app) {
   cmd->add_option("--vision", a->vision, "image, corners or ideal; default: the world's vision.mode")->check(CLI::IsMember({"image", "corners", "ideal"}));
   cmd->add_option("--time-limit", a->timeLimit, "Simulated seconds before the trial is stopped")->check(CLI::PositiveNumber);
   cmd->add_option("--out", a->out, "Output folder (default: panelsim-run)");
+  addSetOption(*cmd, a->sets);
   cmd->callback([a] {
-    std::vector<model::Override> overrides;
+    std::vector<model::Override> overrides = parseSets(a->sets);
     if (a->noVkc) overrides.emplace_back("controller.visual_kinematic_controller", "false");
     if (!a->approach.empty()) overrides.emplace_back("controller.approach", a->approach);
     if (!a->vision.empty()) overrides.emplace_back("vision.mode", a->vision);

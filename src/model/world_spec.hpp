@@ -342,7 +342,9 @@ struct TaskSpec {
 
 struct TasksSpec {
   TaskSpec valve{{0.0, 1.0, 1.4, 0.0, 0.0}, {{"pre_manipulation", -0.07}, {"manipulation", 0.03}}};
-  TaskSpec hotstab{{0.0, 0.4, 1.3, 0.0, 0.0},
+  // UJI's hot-stab posture has shoulder 0.4; at 0.4 this project's gripper marker (on the jaw
+  // plate) sits on the lower edge of the arm camera's frame, so the shoulder is raised to 0.55.
+  TaskSpec hotstab{{0.0, 0.55, 1.3, 0.0, 0.0},
                    {{"pre_manipulation", -0.07}, {"manipulation", 0.08}, {"unplug", -0.11}, {"plug", 0.09}}};
 };
 
