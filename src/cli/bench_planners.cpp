@@ -75,7 +75,7 @@ void addBenchPlannersCommand(CLI::App& app) {
   cmd->add_option("--runs", args->runs, "Runs per planner and problem (default 10)")->check(CLI::PositiveNumber);
   cmd->add_option("--time", args->time, "Time limit per run, s (default 1)")->check(CLI::PositiveNumber);
   cmd->add_option("--out", args->out, "Output folder (default planner_benchmark)");
-  cmd->add_option("--seed", args->seed, "Benchmark seed (default 1)");
+  addSeedOption(cmd, args->seed, "Benchmark seed (default 1)");
   cmd->add_option("--hard-world", args->hardWorld, "World of the detour problem; default: worlds/tank_obstacle.yaml");
   cmd->callback([args] { run(*args); });
 }

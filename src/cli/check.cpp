@@ -162,7 +162,7 @@ void addCheckCommand(CLI::App& app) {
   cmd->add_option("--junit", args->junit, "Write a JUnit XML report, one testcase per checked item");
   cmd->add_option("--planner", args->planner, "Planner of the approaches (default RRTConnect)");
   cmd->add_option("--time", args->time, "Planning time limit per approach leg, s (default 1)")->check(CLI::PositiveNumber);
-  cmd->add_option("--seed", args->seed, "Seed of the approach planning (default 1)");
+  addSeedOption(cmd, args->seed, "Seed of the approach planning (default 1)");
   cmd->callback([args] { run(*args); });
 }
 

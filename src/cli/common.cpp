@@ -1,6 +1,8 @@
 #include "cli/common.hpp"
 
+#include <charconv>
 #include <cstdlib>
+#include <limits>
 
 namespace panelsim::cli {
 
@@ -12,6 +14,21 @@ std::filesystem::path dataDir() {
 std::filesystem::path worldPath(const std::string& argument) {
   if (argument.empty()) return dataDir() / "worlds" / "tank.yaml";
   return argument;
+}
+
+CLI::Option* addSeedOption(CLI::App* command, std::uint64_t& seed, const std::string& description) {
+  const CLI::Validator wholeNumber(
+      [](std::string& text) -> std::string {
+        std::uint64_t value = 0;
+        const char* end = text.data() + text.size();
+        const auto [stop, error] = std::from_chars(text.data(), end, value);
+        if (text.empty() || error != std::errc() || stop != end) {
+          return "must be a whole number from 0 to " + std::to_string(std::numeric_limits<std::uint64_t>::max()) + ", got '" + text + "'";
+        }
+        return "";
+      },
+      "", "seed");
+  return command->add_option("--seed", seed, description)->check(wholeNumber);
 }
 
 }  // namespace panelsim::cli

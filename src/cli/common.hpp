@@ -1,5 +1,8 @@
 #pragma once
-// What the subcommands share: where the project's data lives and how a world argument is found.
+// What the subcommands share: where the project's data lives, how a world argument is found, and
+// the options several of them take.
+#include <CLI/CLI.hpp>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 
@@ -11,5 +14,9 @@ std::filesystem::path dataDir();
 
 // A world argument: a path as given, or, when empty, the default world worlds/tank.yaml.
 std::filesystem::path worldPath(const std::string& argument);
+
+// `--seed N`: a whole number from 0 to 2^64 − 1, written in decimal. Anything else is bad input
+// (CLI11 on its own turns "-1" into 2^64 − 1, clamps numbers past the range and reads "" as 0).
+CLI::Option* addSeedOption(CLI::App* command, std::uint64_t& seed, const std::string& description);
 
 }  // namespace panelsim::cli

@@ -92,7 +92,7 @@ void addPlanCommand(CLI::App& app) {
   cmd->add_option("--planner", args->planner, "A label of the planner set or an OMPL planner name (default RRTConnect)");
   cmd->add_option("--planners", args->planners, "The planner set to look labels up in (default planners/default.yaml)");
   cmd->add_option("--time", args->time, "Planning time limit in seconds (default 1)")->check(CLI::PositiveNumber);
-  cmd->add_option("--seed", args->seed, "Seed of the planner's random numbers (default 1)");
+  addSeedOption(cmd, args->seed, "Seed of the planner's random numbers (default 1)");
   cmd->add_option("--out", args->out, "Write the path to this CSV file (time and one column per joint)");
   cmd->callback([args] { run(*args); });
 }

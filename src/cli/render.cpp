@@ -21,7 +21,7 @@ void addRenderCommand(CLI::App& app) {
   cmd->add_option("world", o->world, "World file (YAML); default: worlds/tank.yaml");
   cmd->add_option("--camera", o->camera, "Camera name in the world")->capture_default_str();
   cmd->add_option("--task", o->task, "Initial posture of this task: valve or hotstab")->check(CLI::IsMember({"valve", "hotstab"}))->capture_default_str();
-  cmd->add_option("--seed", o->seed, "Seed of the image noise")->capture_default_str();
+  addSeedOption(cmd, o->seed, "Seed of the image noise")->capture_default_str();
   cmd->add_option("--out", o->out, "PNG file to write")->required();
   cmd->callback([o] {
     const auto world = model::loadWorld(worldPath(o->world), dataDir());

@@ -66,7 +66,7 @@ void addRunCommand(CLI::App& app) {
                                         "DIR/joints_valve.png and DIR/joints_hotstab.png. Exit 0 on success, 1 when a task fails.");
   cmd->add_option("world", a->world, "World file (YAML); default: worlds/tank.yaml");
   cmd->add_option("--task", a->task, "valve, hotstab or both (valve first)")->check(CLI::IsMember({"valve", "hotstab", "both"}));
-  cmd->add_option("--seed", a->seed, "Trial seed: every noise source derives its stream from it");
+  addSeedOption(cmd, a->seed, "Trial seed: every noise source derives its stream from it");
   cmd->add_flag("--no-vkc", a->noVkc, "Switch the visual kinematic controller off: the joints are the encoders' readings");
   cmd->add_option("--approach", a->approach, "planned (OMPL path on the estimated scene) or direct (Cartesian servo); default: the world's")
       ->check(CLI::IsMember({"planned", "direct"}));
