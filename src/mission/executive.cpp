@@ -35,6 +35,8 @@ Executive::Executive(sim::RobotPort& port, RobotController& robot, const model::
   robot_.update(port_.measurements());
   wristHold_ = robot_.joints()[world_.arm.dof() - 1];
   gripper_ = 0.0;
+  lastCommands_.jointVelocity = model::JointVector::Zero(world_.arm.dof());
+  lastCommands_.gripper = gripper_;
 }
 
 void Executive::beginTask(model::Task task) {
@@ -51,12 +53,15 @@ const PhaseRecord* Executive::failure() const {
 
 bool Executive::begin(const std::string& phase) {
   phase_ = phase;
+  phaseReported_ = false;
   phases_.push_back({taskName(), phase, port_.time(), port_.time(), true, ""});
   return true;
 }
 
 bool Executive::end(bool ok, const std::string& reason) {
   PhaseRecord& p = phases_.back();
+  if (!phaseReported_) port_.report({taskName(), phase_, robot_.joints(), lastCommands_});
+  phaseReported_ = true;
   p.end = port_.time();
   p.ok = ok;
   p.reason = reason;
@@ -88,6 +93,8 @@ void Executive::tick(const model::JointVector& qdot) {
   c.gripper = gripper_;
   port_.command(c);
   port_.report({taskName(), phase_, robot_.joints(), c});
+  lastCommands_ = c;
+  phaseReported_ = true;
   port_.tick();
   robot_.update(port_.measurements());
 }

@@ -2,6 +2,8 @@
 // The steps the procedures are made of, each a named phase with a start, an end and an outcome.
 // A step ticks the robot until its goal is met or its timeout passes; every tick it reads the
 // measurements, updates the robot's control stack, commands the arm and reports its telemetry.
+// A step done without a tick (planning, stopping the object service, a waypoint already reached)
+// reports once at its instant, so that every phase appears in the trial's timeseries.
 // A failed step ends its task (the procedures stop at the first failure, as the flow chart does).
 #include <functional>
 #include <optional>
@@ -69,6 +71,8 @@ class Executive {
   double gripper_ = 0.0;   // the gripper command held between steps
   double wristHold_ = 0.0; // the wrist angle the Cartesian servo holds
   core::Pose bMo_ = core::Pose::Identity();
+  model::Commands lastCommands_;  // the commands of the last tick, still in force
+  bool phaseReported_ = false;    // the current phase has a telemetry row
   std::vector<PhaseRecord> phases_;
   std::size_t taskStart_ = 0;
 };

@@ -83,7 +83,10 @@ void Simulation::report(const Telemetry& telemetry) {
   row.valveAngle = truth.valveAngle;
   row.connectorDepth = truth.connectorDepth;
   row.grasp = truth.grasp;
-  row.detections = measurements_.newFrame ? static_cast<int>(measurements_.detections.size()) : 0;
+  // A frame's detections count once: on the first row at its instant (a phase that took no time
+  // shares the instant with the next phase's first tick).
+  const bool sameInstant = !rows_.empty() && rows_.back().time == truth.time;
+  row.detections = measurements_.newFrame && !sameInstant ? static_cast<int>(measurements_.detections.size()) : 0;
   rows_.push_back(std::move(row));
 }
 

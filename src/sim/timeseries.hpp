@@ -1,6 +1,7 @@
 #pragma once
 // The per-tick record of a trial for `panelsim run`: the truth beside the robot's belief and
-// commands, written as timeseries.csv.
+// commands, written as timeseries.csv. A phase that took no tick has one row at its instant, so a
+// time may repeat (rows are in the order they happened).
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -21,7 +22,8 @@ struct TimeseriesRow {
   core::Vec3 baseDisplacement = core::Vec3::Zero();
   double valveAngle = 0.0;
   double connectorDepth = 0.0;
-  int detections = 0;            // markers detected in this tick's frame (0 without one)
+  int detections = 0;            // markers detected in this tick's frame (0 without one, or when
+                                 // an earlier row at the same time counted them)
   model::GraspTarget grasp = model::GraspTarget::None;
 };
 
