@@ -35,7 +35,7 @@ gtest_discover_tests(test_vision_loop DISCOVERY_TIMEOUT 60)
 # The CLI is tested on the built binary.
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
 add_executable(test_cli ${cli_sources})
-target_link_libraries(test_cli PRIVATE panelsim_core GTest::gtest GTest::gtest_main)
+target_link_libraries(test_cli PRIVATE panelsim_core nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 target_include_directories(test_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_cli PRIVATE PANELSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PANELSIM_BINARY="$<TARGET_FILE:panelsim>")
 add_dependencies(test_cli panelsim)
