@@ -1,6 +1,8 @@
 #include "cli/common.hpp"
 
+#include <charconv>
 #include <cstdlib>
+#include <limits>
 
 #include "core/error.hpp"
 
@@ -16,8 +18,8 @@ std::filesystem::path worldPath(const std::string& argument) {
   return argument;
 }
 
-void addSetOption(CLI::App& command, std::vector<std::string>& sets) {
-  command.add_option("--set", sets,
+void addSetOption(CLI::App* command, std::vector<std::string>& sets) {
+  command->add_option("--set", sets,
                      "Override a world key, as a study factor does: --set physics.capture_radius=0.02\n"
                      "(repeatable; unknown keys and bad values are errors)");
 }
@@ -30,6 +32,21 @@ std::vector<model::Override> parseSets(const std::vector<std::string>& sets) {
     overrides.emplace_back(set.substr(0, equals), set.substr(equals + 1));
   }
   return overrides;
+}
+
+CLI::Option* addSeedOption(CLI::App* command, std::uint64_t& seed, const std::string& description) {
+  const CLI::Validator wholeNumber(
+      [](std::string& text) -> std::string {
+        std::uint64_t value = 0;
+        const char* end = text.data() + text.size();
+        const auto [stop, error] = std::from_chars(text.data(), end, value);
+        if (text.empty() || error != std::errc() || stop != end) {
+          return "must be a whole number from 0 to " + std::to_string(std::numeric_limits<std::uint64_t>::max()) + ", got '" + text + "'";
+        }
+        return "";
+      },
+      "", "seed");
+  return command->add_option("--seed", seed, description)->check(wholeNumber);
 }
 
 }  // namespace panelsim::cli

@@ -1,5 +1,7 @@
 #pragma once
-// What the subcommands share: where the project's data lives and how a world argument is found.
+// What the subcommands share: where the project's data lives, how a world argument is found, and
+// the options several of them take.
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -19,8 +21,12 @@ std::filesystem::path worldPath(const std::string& argument);
 
 // The repeatable --set KEY=VALUE option: world keys overridden from the command line, by the
 // key paths a study file's factors use.
-void addSetOption(CLI::App& command, std::vector<std::string>& sets);
+void addSetOption(CLI::App* command, std::vector<std::string>& sets);
 // Those options as overrides; one without '=' or without a key is an InputError.
 std::vector<model::Override> parseSets(const std::vector<std::string>& sets);
+
+// `--seed N`: a whole number from 0 to 2^64 − 1, written in decimal. Anything else is bad input
+// (CLI11 on its own turns "-1" into 2^64 − 1, clamps numbers past the range and reads "" as 0).
+CLI::Option* addSeedOption(CLI::App* command, std::uint64_t& seed, const std::string& description);
 
 }  // namespace panelsim::cli

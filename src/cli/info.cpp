@@ -146,7 +146,7 @@ void addInfoCommand(CLI::App& app) {
   auto world = std::make_shared<std::string>();
   auto sets = std::make_shared<std::vector<std::string>>();
   cmd->add_option("world", *world, "World file (YAML); default: worlds/tank.yaml");
-  addSetOption(*cmd, *sets);
+  addSetOption(cmd, *sets);
   cmd->callback([world, sets] {
     const auto w = model::loadWorld(worldPath(*world), dataDir(), parseSets(*sets));
     std::printf("world: %s (%s)\n", w->spec.name.c_str(), worldPath(*world).c_str());
