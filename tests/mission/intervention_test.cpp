@@ -88,15 +88,24 @@ void expectPhasesInOrder(const mission::TrialResult& r) {
   EXPECT_LE(r.phases.back().end, r.simulatedTime + 1e-9);
 }
 
+struct WorldSeed {
+  const char* world;
+  std::uint64_t seed;
+};
+void PrintTo(const WorldSeed& w, std::ostream* os) { *os << w.world << " seed " << w.seed; }
+std::string worldSeedName(const ::testing::TestParamInfo<WorldSeed>& info) {
+  return std::string(info.param.world) + "_seed" + std::to_string(info.param.seed);
+}
+
 // ---------------------------------------------------------------------------------------------
-// The tank, both tasks, a few seeds.
+// Both tasks, a few seeds, on the fixed-base worlds: the tank, the panel misaligned, an obstacle.
 
-class TankSeed : public ::testing::TestWithParam<std::uint64_t> {};
+class BothTasksIn : public ::testing::TestWithParam<WorldSeed> {};
 
-TEST_P(TankSeed, BothTasksSucceedThroughEveryPhase) {
-  const mission::Intervention out = run(loadWorld("tank"), kBoth, GetParam());
+TEST_P(BothTasksIn, BothTasksSucceedThroughEveryPhase) {
+  const mission::Intervention out = run(loadWorld(GetParam().world), kBoth, GetParam().seed);
   const mission::TrialResult& r = out.result;
-  EXPECT_EQ(r.seed, GetParam());
+  EXPECT_EQ(r.seed, GetParam().seed);
   ASSERT_EQ(r.tasks.size(), 2u);
   EXPECT_EQ(r.tasks[0].task, "valve");
   EXPECT_EQ(r.tasks[1].task, "hotstab");
@@ -125,19 +134,16 @@ TEST_P(TankSeed, BothTasksSucceedThroughEveryPhase) {
   EXPECT_LT(waypointError(r, "hotstab", "manipulation")->targetError, 0.015);
 }
 
-INSTANTIATE_TEST_SUITE_P(Intervention, TankSeed, ::testing::Values(1u, 2u, 3u));
+INSTANTIATE_TEST_SUITE_P(Intervention, BothTasksIn,
+                         ::testing::Values(WorldSeed{"tank", 1}, WorldSeed{"tank", 2}, WorldSeed{"tank", 3}, WorldSeed{"tank_misaligned", 1},
+                                           WorldSeed{"tank_misaligned", 2}, WorldSeed{"tank_obstacle", 1}),
+                         worldSeedName);
 
 // ---------------------------------------------------------------------------------------------
-// The valve in the other shipped worlds: the base rocked by a wrench, the panel misaligned, a
-// harbour current. Seed 2 of tank_perturbed and harbour fails (the jaws slip over the T-bar
-// while turning and the wrist reaches its right limit before the current threshold), so it is
-// not among these.
+// The valve on the docked base: rocked by a wrench, pushed by a harbour current. (The hot-stab
+// there is not a test: re-inserting the connector within the socket's 12 mm funnel while the
+// base sways succeeds in some trials and not in others; the currents study measures how often.)
 
-struct WorldSeed {
-  const char* world;
-  std::uint64_t seed;
-};
-void PrintTo(const WorldSeed& w, std::ostream* os) { *os << w.world << " seed " << w.seed; }
 
 class ValveIn : public ::testing::TestWithParam<WorldSeed> {};
 
@@ -153,9 +159,9 @@ TEST_P(ValveIn, TheValveIsOpenedAndClosed) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Intervention, ValveIn,
-                         ::testing::Values(WorldSeed{"tank_perturbed", 1}, WorldSeed{"tank_perturbed", 3}, WorldSeed{"tank_misaligned", 1},
-                                           WorldSeed{"tank_misaligned", 2}, WorldSeed{"harbour", 1}, WorldSeed{"harbour", 3}),
-                         [](const ::testing::TestParamInfo<WorldSeed>& info) { return std::string(info.param.world) + "_seed" + std::to_string(info.param.seed); });
+                         ::testing::Values(WorldSeed{"tank_perturbed", 1}, WorldSeed{"tank_perturbed", 2}, WorldSeed{"tank_perturbed", 3},
+                                           WorldSeed{"harbour", 1}, WorldSeed{"harbour", 2}, WorldSeed{"harbour", 3}),
+                         worldSeedName);
 
 // ---------------------------------------------------------------------------------------------
 // Encoder offsets. The visual kinematic controller calibrates bMc from the encoders in the initial
