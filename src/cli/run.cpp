@@ -94,13 +94,7 @@ void addRunCommand(CLI::App& app) {
       std::fprintf(stderr, "[%7.2f s] %-8s %-26s %s%s\n", p.end, p.task.c_str(), p.name.c_str(), p.ok ? "ok" : "FAILED: ", p.reason.c_str());
     };
     std::fprintf(stderr, "panelsim run: %s, %s, seed %llu\n", file.c_str(), a->task.c_str(), static_cast<unsigned long long>(a->seed));
-    mission::Intervention run;
-    try {
-      run = mission::runIntervention(world, tasks, a->seed, options);
-    } catch (const std::runtime_error& e) {
-      std::fprintf(stderr, "panelsim: the trial stopped: %s\n", e.what());
-      throw ExitStatus{1};
-    }
+    const mission::Intervention run = mission::runIntervention(world, tasks, a->seed, options);
     printReport(run.result);
     const std::filesystem::path out(a->out);
     std::ofstream(out / "trial.json") << toJson(run.result, *a, file.string()).dump(2) << "\n";

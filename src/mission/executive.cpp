@@ -70,6 +70,15 @@ bool Executive::end(bool ok, const std::string& reason) {
   return ok;
 }
 
+void Executive::abort(const std::string& reason) {
+  if (phases_.size() <= taskStart_) begin(phase_);  // (every tick is inside a phase; this is a guard)
+  PhaseRecord& p = phases_.back();
+  p.end = port_.time();
+  p.ok = false;
+  p.reason = reason;
+  if (onPhase_) onPhase_(p);
+}
+
 bool Executive::recordInstant(const std::string& phase, bool ok, const std::string& reason) {
   begin(phase);
   return end(ok, reason);

@@ -50,6 +50,10 @@ class Executive {
   // Reaching `limitAngle` first is a failure.
   bool turnWrist(const std::string& phase, double velocity, bool byCurrent, double stopAngle, double limitAngle);
 
+  // The world stopped under the running phase (sim::WorldStopped): that phase fails with the
+  // reason, and nothing more is commanded.
+  void abort(const std::string& reason);
+
   const core::Pose& believedObject() const { return bMo_; }
   std::string taskName() const { return model::taskName(task_); }
 

@@ -22,7 +22,13 @@ Intervention runIntervention(std::shared_ptr<const model::World> world, const st
     const model::Task task = tasks[i];
     const double start = sim.time();
     sim.beginTask(task);
-    const bool completed = runProcedure(task, i == 0, context);
+    bool completed = false, stopped = false;
+    try {
+      completed = runProcedure(task, i == 0, context);
+    } catch (const sim::WorldStopped& e) {
+      executive.abort(e.what());
+      stopped = true;
+    }
     const sim::Verdict verdict = sim.endTask(task);
     TaskOutcome outcome;
     outcome.task = model::taskName(task);
@@ -36,6 +42,7 @@ Intervention runIntervention(std::shared_ptr<const model::World> world, const st
       outcome.reason = verdict.reason;
     }
     out.result.tasks.push_back(outcome);
+    if (stopped) break;  // the tasks after it cannot run in a stopped world
   }
   out.result.phases = executive.phases();
   out.result.waypointErrors = sim.referee().waypointErrors();

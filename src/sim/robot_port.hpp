@@ -3,11 +3,18 @@
 // out, one control tick at a time; the robot's own log (its phase and its belief) goes out too,
 // so the sim can record it beside the truth. Nothing here exposes the truth (../shared/DESIGN.md:
 // the robot never reads it).
+#include <stdexcept>
 #include <string>
 
 #include "model/messages.hpp"
 
 namespace panelsim::sim {
+
+// Thrown by tick() when the world can no longer move (the physics diverged): the trial ends there,
+// recorded as a failure of the phase that was running, with this reason.
+struct WorldStopped : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 // What the robot believes and is doing at a tick, for the logs and the referee's waypoint errors.
 struct Telemetry {
@@ -25,7 +32,7 @@ class RobotPort {
   virtual const model::Measurements& measurements() const = 0;
   // The commands for the next control period.
   virtual void command(const model::Commands& commands) = 0;
-  // Advances simulated time by one control period.
+  // Advances simulated time by one control period; may throw WorldStopped.
   virtual void tick() = 0;
   virtual double time() const = 0;
   virtual double controlPeriod() const = 0;

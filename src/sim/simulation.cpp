@@ -40,7 +40,7 @@ void Simulation::tick() {
   // A faulted world stops moving; the trial ends here with the reason rather than waiting on a
   // clock that no longer runs.
   if (!physics_.state().fault.empty()) {
-    throw std::runtime_error("physics fault at t = " + std::to_string(physics_.state().time) + " s: " + physics_.state().fault);
+    throw WorldStopped("physics fault at t = " + std::to_string(physics_.state().time) + " s: " + physics_.state().fault);
   }
   sense();
   referee_.observe(physics_.state());
