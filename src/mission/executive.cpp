@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "model/ik.hpp"
 #include "model/kinematics.hpp"
 
 namespace panelsim::mission {
@@ -163,6 +164,14 @@ void Executive::stopObjectService() {
 bool Executive::reachWaypoint(const std::string& phase, const std::string& name, double tolerance, bool stallExit) {
   begin(phase);
   const core::Vec3 target = waypoint(name);
+  // A waypoint beyond the arm fails at once, rather than after the servo has pushed at the joint
+  // limits until its timeout. (Within the tolerance of it is near enough: the servo stops there.)
+  const model::IkResult ik =
+      world_.analyticIk ? model::solvePoseIk(world_.arm, core::poseFromRt(bMo_.linear(), target), robot_.joints(), &*world_.analyticIk)
+                        : model::solvePositionIkNumeric(world_.arm, target, wristHold_, robot_.joints());
+  if (!ik.solved() && ik.positionError > tolerance) {
+    return end(false, format("out of reach (believed): the arm's nearest point is %.1f cm from it", 100.0 * ik.positionError));
+  }
   const double start = port_.time();
   double best = INFINITY, bestTime = start;
   std::string why;

@@ -239,8 +239,9 @@ TEST(Intervention, AValveOutOfReachFailsCleanlyWithItsPhaseAndReason) {
   EXPECT_EQ(r.phases.back().reason, r.tasks[0].reason);
   for (std::size_t i = 0; i + 1 < r.phases.size(); ++i) EXPECT_TRUE(r.phases[i].ok) << r.phases[i].name;
   expectPhasesInOrder(r);
-  // It gave up at the waypoint's timeout, not at the trial's limit.
-  EXPECT_NEAR(r.phases.back().end - r.phases.back().start, world->spec.controller.waypointTimeout, 0.05);
+  // It gave up at once, knowing from its model that the arm cannot get there.
+  EXPECT_LT(r.phases.back().end - r.phases.back().start, 0.05);
+  EXPECT_NE(r.tasks[0].reason.find("out of reach"), std::string::npos) << r.tasks[0].reason;
   EXPECT_EQ(waypointError(r, "valve", "manipulation"), nullptr);
 }
 
