@@ -231,9 +231,8 @@ def write_urdf(links):
         f.write("".join(out))
 
 # ---------------------------------------------------------------- the panel and its devices
-# Object frames (z into the panel) as worlds' defaults place them on the panel (src/model/world_spec.hpp).
+# The valve's object frame (z into the panel) as the worlds' default places it (src/model/world_spec.hpp).
 VALVE_pMo = pose((0.144, -0.17, 0.1018), (PI - 0.25, 0, PI / 2))
-HOTSTAB_pMo = pose((-0.1486, -0.17, 0.146), (0.55 - PI, 0, PI / 2))
 MARKER_PLATES = [pose((0.27, -0.24, 0.04), (-PI / 4, 0, 0)), pose((-0.149, -0.31, 0.04), (-PI / 4, 0, 0))]
 
 def panel():

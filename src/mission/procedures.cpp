@@ -7,6 +7,9 @@ namespace {
 
 // The gripper opening the jaws need for the object, and the time to average the object's pose.
 constexpr double kLocateSeconds = 1.0;
+// m: the plug push ends on a stall, not near the target: on a docked base the vehicle gives way
+// as the arm pushes, and stopping within the usual tolerance leaves the connector short of its seat.
+constexpr double kPushTolerance = 0.001;
 
 bool approach(model::Task task, ProcedureContext& c) {
   Executive& x = c.executive;
@@ -58,7 +61,7 @@ bool hotstab(ProcedureContext& c) {
   if (!x.reachWaypoint("unplug", "unplug", spec.manipulationTolerance)) return false;
   // Plug 1 cm deeper than the grasp to push the connector past its detent: done when it gets
   // there or stalls against the seat (the referee judges whether it is home).
-  if (!x.reachWaypoint("plug", "plug", spec.manipulationTolerance, true)) return false;
+  if (!x.reachWaypoint("plug", "plug", kPushTolerance, true)) return false;
   if (!x.moveGripper("release", 1.0)) return false;
   return x.reachWaypoint("back_to_pre_manipulation", "pre_manipulation", tolerance);
 }

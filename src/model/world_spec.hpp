@@ -39,8 +39,10 @@ struct ValveSpec {
 // The hot-stab connector in its socket: prismatic along the object z axis.
 struct HotStabSpec {
   // pMo: object frame on the panel (origin at the front of the handle when seated, z into the
-  // socket). Angled toward the slew axis like the valve.
-  core::Pose pMo = core::makePose({-0.1486, -0.17, 0.146}, {-2.591592653589793, 0.0, 1.5707963267948966});
+  // socket). Angled toward the slew axis like the valve, and standing 3 cm further out of the
+  // board than it first did: plugging 1 cm past the seat took the shoulder to within 0.025 rad of
+  // its limit, so a docked base that gave way left the arm unable to push it home.
+  core::Pose pMo = core::makePose({-0.1329, -0.17, 0.1716}, {-2.591592653589793, 0.0, 1.5707963267948966});
   MeshRef connectorMesh;          // in the object frame, seated
   MeshRef socketMesh;             // receptacle housing, in the object frame
   double mass = 1.2;              // kg
@@ -377,7 +379,7 @@ struct PhysicsSpec {
   double graspMaxTorque = 6.0;          // N·m: more than the held connector's weight about the grip
   // How far off the socket axis a free connector's probe may arrive and still enter: the
   // receptacle's entry funnel.
-  double captureRadius = 0.012;                // m
+  double captureRadius = 0.025;                // m: a bell mouth 50 mm across in the 90 mm housing
   double captureAngle = 0.17453292519943295;   // rad (10°)
 };
 
