@@ -1,10 +1,14 @@
 // panelsim render [WORLD] --out FILE.png: one camera frame of the world, as image mode renders it.
-// The arm stands still in a task's initial posture, a state made from kinematics alone (no physics
-// is stepped): the view the visual kinematic controller initialises from.
+// Without --at the arm stands still in a task's initial posture, a state made from kinematics
+// alone (no physics is stepped): the view the visual kinematic controller initialises from. With
+// --at T the intervention runs to simulated time T and the frame is of the world then, the arm
+// and devices occluding the markers.
 #include <cstdio>
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "core/error.hpp"
+#include "mission/intervention.hpp"
 #include "sensing/camera_sensor.hpp"
 #include "sensing/kinematic_state.hpp"
 
@@ -16,24 +20,47 @@ void addRenderCommand(CLI::App& app) {
   struct Options {
     std::string world, camera = "arm_camera", task = "valve", out;
     std::uint64_t seed = 1;
+    double at = -1.0;
     std::vector<std::string> sets;
   };
   auto o = std::make_shared<Options>();
   cmd->add_option("world", o->world, "World file (YAML); default: worlds/tank.yaml");
   cmd->add_option("--camera", o->camera, "Camera name in the world")->capture_default_str();
-  cmd->add_option("--task", o->task, "Initial posture of this task: valve or hotstab")->check(CLI::IsMember({"valve", "hotstab"}))->capture_default_str();
+  cmd->add_option("--task", o->task, "Without --at: the initial posture of this task (valve or hotstab); with --at: the\ntasks run (valve, hotstab or both)")
+      ->check(CLI::IsMember({"valve", "hotstab", "both"}))
+      ->capture_default_str();
+  cmd->add_option("--at", o->at, "Run the intervention (seed --seed) to this simulated time, s, and render the world then")
+      ->check(CLI::NonNegativeNumber);
   addSeedOption(cmd, o->seed, "Seed of the image noise")->capture_default_str();
   cmd->add_option("--out", o->out, "PNG file to write")->required();
   addSetOption(cmd, o->sets);
   cmd->callback([o] {
     const auto world = model::loadWorld(worldPath(o->world), dataDir(), parseSets(o->sets));
-    const model::Task task = o->task == "valve" ? model::Task::Valve : model::Task::HotStab;
     sensing::CameraSensor sensor(world, o->camera, o->seed);
     sensor.setMode(model::VisionMode::Image);
-    const auto detections = sensor.observe(sensing::kinematicState(*world, world->initialArmPosture(task), world->initialJaw(task)));
+    std::vector<model::MarkerDetection> detections;
+    std::string when = "the initial posture";
+    if (o->at < 0.0) {
+      if (o->task == "both") throw core::InputError("--task both: a still posture is one task's (or give --at SECONDS)");
+      const model::Task task = o->task == "valve" ? model::Task::Valve : model::Task::HotStab;
+      detections = sensor.observe(sensing::kinematicState(*world, world->initialArmPosture(task), world->initialJaw(task)));
+    } else {
+      std::vector<model::Task> tasks;
+      if (o->task != "hotstab") tasks.push_back(model::Task::Valve);
+      if (o->task != "valve") tasks.push_back(model::Task::HotStab);
+      mission::InterventionOptions options;
+      options.timeLimit = o->at;
+      options.atEnd = [&](const sim::Simulation& sim) {
+        detections = sensor.observe(sim.truth(), &sim.visibility());
+        char buffer[64];
+        std::snprintf(buffer, sizeof buffer, "t = %.2f s", sim.time());  // the trial may end before --at
+        when = buffer;
+      };
+      mission::runIntervention(world, tasks, o->seed, options);
+    }
     sensing::writePng(sensor.lastImage(), o->out);
-    std::printf("%s: %dx%d from %s, %zu marker(s) detected:", o->out.c_str(), sensor.lastImage().cols, sensor.lastImage().rows,
-                o->camera.c_str(), detections.size());
+    std::printf("%s: %dx%d from %s at %s, %zu marker(s) detected:", o->out.c_str(), sensor.lastImage().cols, sensor.lastImage().rows,
+                o->camera.c_str(), when.c_str(), detections.size());
     for (const auto& d : detections) std::printf(" %s", d.marker.c_str());
     std::printf("\n");
   });

@@ -48,6 +48,7 @@ Intervention runIntervention(std::shared_ptr<const model::World> world, const st
   out.result.waypointErrors = sim.referee().waypointErrors();
   out.result.simulatedTime = sim.time();
   if (options.record) out.timeseries = sim.timeseries();
+  if (options.atEnd) options.atEnd(sim);
   return out;
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "mission/trial_result.hpp"
+#include "sim/simulation.hpp"
 #include "sim/timeseries.hpp"
 
 namespace panelsim::mission {
@@ -15,6 +16,8 @@ struct InterventionOptions {
   double timeLimit = 600.0;  // s of simulated time for the whole trial
   bool record = false;       // keep the per-tick timeseries
   std::function<void(const PhaseRecord&)> onPhase;  // progress
+  // The harness's look at the world as the trial ends (`panelsim render --at` renders it).
+  std::function<void(const sim::Simulation&)> atEnd;
 };
 
 struct Intervention {
@@ -22,7 +25,8 @@ struct Intervention {
   std::vector<sim::TimeseriesRow> timeseries;  // when recorded
 };
 
-// Numerical trouble inside (a physics fault) throws std::runtime_error with its reason.
+// A physics fault inside is a failure of the phase it happened in (its reason says so), and the
+// trial ends there.
 Intervention runIntervention(std::shared_ptr<const model::World> world, const std::vector<model::Task>& tasks, std::uint64_t seed,
                              const InterventionOptions& options = {});
 

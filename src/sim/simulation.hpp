@@ -41,6 +41,7 @@ class Simulation : public RobotPort {
   void beginTask(model::Task task) { referee_.beginTask(task); }
   Verdict endTask(model::Task task) { return referee_.endTask(task, physics_.state()); }
   const model::TrueState& truth() const { return physics_.state(); }
+  const sensing::Visibility& visibility() const { return visibility_; }  // occlusion by the physics bodies
   const Referee& referee() const { return referee_; }
   const std::vector<TimeseriesRow>& timeseries() const { return rows_; }
   const model::World& world() const { return *world_; }

@@ -42,6 +42,19 @@ TEST(Render, ASetOptionReachesTheWorld) {
   EXPECT_NE(malformed.output.find("expected KEY=VALUE"), std::string::npos) << malformed.output;
 }
 
+TEST(Render, AtATimeRendersTheSimulatedWorldThen) {
+  // At 12 s the valve is being turned: the wrist has rolled the gripper marker out of sight.
+  const auto out = scratchDir("render") / "at.png";
+  std::filesystem::remove(out);
+  const RunResult r = runPanelsim("render --task valve --at 12 --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("at t = 12.0"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("gripper"), std::string::npos) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(out));
+  const RunResult still = runPanelsim("render --task both --out " + out.string());
+  EXPECT_EQ(still.status, 2) << still.output;
+}
+
 TEST(Render, AnUnknownCameraIsBadInput) {
   const RunResult r = runPanelsim("render --camera nope --out " + (scratchDir("render") / "x.png").string());
   EXPECT_EQ(r.status, 2) << r.output;
