@@ -135,11 +135,17 @@ StudySpec loadStudy(const std::filesystem::path& file, const std::filesystem::pa
   s.hash = fileHash(file);
 
   // Every factor must name a world parameter and every value it can take must pass the world's
-  // own checks: try each on the base world now.
-  for (const Factor& f : s.factors) {
+  // own checks: try each on the base world now, with the other factors at their first values
+  // (factors may depend on each other: a current's mean speed within the range another sets).
+  std::vector<model::Override> baseline;
+  for (const Factor& f : s.factors) baseline.emplace_back(f.keyPath, probeValues(f).front());
+  for (std::size_t k = 0; k < s.factors.size(); ++k) {
+    const Factor& f = s.factors[k];
     for (const std::string& value : probeValues(f)) {
+      std::vector<model::Override> overrides = baseline;
+      overrides[k].second = value;
       try {
-        model::readWorldSpec(s.world, dataDir, {{f.keyPath, value}});
+        model::readWorldSpec(s.world, dataDir, overrides);
       } catch (const core::InputError& e) {
         std::string why = e.what();
         // Keep the world's reason, without its own location prefix (the override has no line).

@@ -50,6 +50,14 @@ TEST(StudySpec, BadFactorsAreLocatedErrors) {
   EXPECT_NE(studyError("tasks: both\ntrails: 3\n").find("study.yaml:3: trails: unknown key (did you mean 'trials'?)"), std::string::npos);
 }
 
+TEST(StudySpec, FactorsAreCheckedTogether) {
+  // The minimum alone would put the default mean (0) outside [min, max]; with the mean factor
+  // beside it every value it can take is valid.
+  const std::string factors = "factors:\n  current.model: {fixed: gauss_markov}\n  current.gauss_markov.speed.min: {fixed: 0.5}\n";
+  EXPECT_EQ(studyError(factors + "  current.gauss_markov.speed.mean: {uniform: [0.6, 1.0]}\n"), "");
+  EXPECT_NE(studyError(factors + "  current.gauss_markov.speed.mean: {uniform: [0.2, 1.0]}\n").find("must lie within [min, max]"), std::string::npos);
+}
+
 TEST(Sampling, DependsOnTheIndexAloneAndCyclesTheGrid) {
   const auto dir = test::freshDir("sampling");
   const auto file = test::writeStudy(dir,
