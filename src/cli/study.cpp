@@ -52,7 +52,8 @@ void addStudyCommand(CLI::App& app) {
     o.threads = a->threads > 0 ? a->threads : std::max(1u, std::thread::hardware_concurrency());
     std::tie(o.shard, o.shardCount) = parseShard(a->shard);
     o.trials = a->trials;
-    o.out = a->out.empty() ? spec.file.parent_path() : std::filesystem::path(a->out);
+    // The study file's folder; "." for a file named without one (`panelsim study study.yaml`).
+    o.out = !a->out.empty() ? std::filesystem::path(a->out) : spec.file.has_parent_path() ? spec.file.parent_path() : ".";
     o.resume = a->resume;
     const study::TrialFunction trial = [](std::shared_ptr<const model::World> world, const std::vector<model::Task>& tasks, std::uint64_t seed,
                                           double limit) {

@@ -110,7 +110,7 @@ StudySpec loadStudy(const std::filesystem::path& file, const std::filesystem::pa
   core::YamlMap root = core::YamlMap::loadFile(file);
   StudySpec s;
   s.file = file;
-  s.name = file.parent_path().filename().string();
+  s.name = std::filesystem::absolute(file).parent_path().filename().string();  // also for "study.yaml" alone
   root.read("name", s.name);
   root.require("world");
   root.readPath("world", s.world);
