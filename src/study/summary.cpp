@@ -7,6 +7,8 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <regex>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -19,10 +21,17 @@ namespace panelsim::study {
 namespace {
 
 using nlohmann::json;
+using Row = std::vector<std::string>;
+using Rows = std::vector<const Row*>;
+
+// The factor every other factor is also broken down by, when the study varies it: the paper's
+// claim is the controller on against off.
+const std::string kSplitFactor = "controller.visual_kinematic_controller";
+constexpr int kBins = 5;  // equal-width bins of a numeric factor
 
 struct Table {
   std::vector<std::string> header;
-  std::vector<std::vector<std::string>> rows;
+  std::vector<Row> rows;
   int column(const std::string& name) const {
     const auto it = std::find(header.begin(), header.end(), name);
     return it == header.end() ? -1 : static_cast<int>(it - header.begin());
@@ -37,6 +46,29 @@ Table readTable(const std::filesystem::path& csv) {
   return t;
 }
 
+// What the summary reads of a trial row.
+struct Trials {
+  const Table& t;
+  std::vector<std::string> tasks;  // the tasks the study ran
+  int status;
+
+  explicit Trials(const Table& table) : t(table), status(table.column("status")) {
+    for (const char* task : {"valve", "hotstab"})
+      for (const Row& row : t.rows)
+        if (!row[t.column(std::string(task) + "_success")].empty()) {
+          tasks.push_back(task);
+          break;
+        }
+  }
+  const std::string& at(const Row& row, const std::string& task, const char* column) const { return row[t.column(task + "_" + column)]; }
+  // A task counts where it ran, or where the trial died before any task could report.
+  bool ran(const Row& row, const std::string& task) const {
+    return !at(row, task, "success").empty() || row[status] == "error" || row[status] == "crashed";
+  }
+  bool ok(const Row& row, const std::string& task) const { return at(row, task, "success") == "1"; }
+  bool ok(const Row& row) const { return row[status] == "ok"; }
+};
+
 json rate(int k, int n) {
   const Interval w = wilson(k, n);
   return {{"n", n}, {"successes", k}, {"rate", n ? static_cast<double>(k) / n : 0.0}, {"wilson95", {w.low, w.high}}};
@@ -49,6 +81,85 @@ json distribution(const std::vector<double>& v) {
   return {{"n", v.size()}, {"mean", sum / v.size()}, {"median", quantile(v, 0.5)}, {"p90", quantile(v, 0.9)},
           {"max", *std::max_element(v.begin(), v.end())}};
 }
+
+// Success of the trials and of each task, with the errors of each task, over some rows.
+json outcome(const Trials& trials, const Rows& rows) {
+  int ok = 0;
+  for (const Row* row : rows) ok += trials.ok(*row);
+  json out = rate(ok, static_cast<int>(rows.size()));
+  for (const std::string& task : trials.tasks) {
+    int n = 0, k = 0;
+    std::vector<double> ee, target;
+    for (const Row* row : rows) {
+      if (!trials.ran(*row, task)) continue;
+      ++n;
+      k += trials.ok(*row, task);
+      if (const std::string& e = trials.at(*row, task, "ee_error_m"); !e.empty()) ee.push_back(std::stod(e));
+      if (const std::string& e = trials.at(*row, task, "target_error_m"); !e.empty()) target.push_back(std::stod(e));
+    }
+    out["tasks"][task] = rate(k, n);
+    out["tasks"][task]["ee_error_m"] = distribution(ee);
+    out["tasks"][task]["target_error_m"] = distribution(target);
+  }
+  return out;
+}
+
+// A factor value as a number ("0.5", "10deg" in radians), when it is one.
+std::optional<double> numberOf(const std::string& text) {
+  const char* begin = text.c_str();
+  char* end = nullptr;
+  const double v = std::strtod(begin, &end);
+  if (end == begin) return std::nullopt;
+  if (*end == '\0') return v;
+  if (std::string(end) == "deg") return v * M_PI / 180.0;
+  return std::nullopt;
+}
+
+// How a factor's values fall into the rows of its table: five bins of a numeric factor over the
+// range all trials took, or its values, in numeric order when they are numbers, else in the
+// order they first appear (the study file's, for a grid).
+struct Grouping {
+  int column = -1;
+  bool binned = false;
+  double lo = 0.0, width = 1.0;
+  std::vector<std::string> values;
+
+  Grouping(const Table& t, const std::string& key, bool numeric) : column(t.column(key)), binned(numeric) {
+    if (binned) {
+      double hi = -INFINITY;
+      lo = INFINITY;
+      for (const Row& row : t.rows) {
+        lo = std::min(lo, std::stod(row[column]));
+        hi = std::max(hi, std::stod(row[column]));
+      }
+      width = hi > lo ? (hi - lo) / kBins : 1.0;
+      return;
+    }
+    for (const Row& row : t.rows)
+      if (std::find(values.begin(), values.end(), row[column]) == values.end()) values.push_back(row[column]);
+    const bool numbers = std::all_of(values.begin(), values.end(), [](const std::string& v) { return numberOf(v).has_value(); });
+    if (numbers) std::stable_sort(values.begin(), values.end(), [](const std::string& a, const std::string& b) { return *numberOf(a) < *numberOf(b); });
+  }
+  int groups() const { return binned ? kBins : static_cast<int>(values.size()); }
+  int groupOf(const Row& row) const {
+    if (binned) return std::clamp(static_cast<int>((std::stod(row[column]) - lo) / width), 0, kBins - 1);
+    return static_cast<int>(std::find(values.begin(), values.end(), row[column]) - values.begin());
+  }
+  // The level's outcome over `rows`, labelled; empty groups are left out.
+  json levels(const Trials& trials, const Rows& rows) const {
+    std::vector<Rows> members(static_cast<std::size_t>(groups()));
+    for (const Row* row : rows) members[static_cast<std::size_t>(groupOf(*row))].push_back(row);
+    json out = json::array();
+    for (int g = 0; g < groups(); ++g) {
+      if (members[g].empty()) continue;
+      json level = outcome(trials, members[g]);
+      if (binned) level["bin"] = {lo + g * width, lo + (g + 1) * width};
+      else level["level"] = values[g];
+      out.push_back(level);
+    }
+    return out;
+  }
+};
 
 std::string percent(const json& r) {
   char b[96];
@@ -64,120 +175,105 @@ std::string millimetres(const json& d, const char* key) {
   return b;
 }
 
+std::string levelLabel(const json& level) {
+  if (!level.contains("bin")) return level["level"];
+  char b[64];
+  std::snprintf(b, sizeof b, "%.4g … %.4g", level["bin"][0].get<double>(), level["bin"][1].get<double>());
+  return b;
+}
+
+const std::regex& numberPattern() {
+  static const std::regex number(R"(-?[0-9]+(\.[0-9]+)?)");
+  return number;
+}
+
 }  // namespace
+
+std::string reasonPattern(const std::string& reason) { return std::regex_replace(reason, numberPattern(), "#"); }
+
+std::string joinReasons(const std::vector<std::string>& reasons) {
+  if (reasons.empty()) return "";
+  // Each number's place: the smallest and largest value written there.
+  std::vector<std::pair<std::string, std::string>> range;  // as written
+  for (const std::string& reason : reasons) {
+    std::size_t slot = 0;
+    for (auto it = std::sregex_iterator(reason.begin(), reason.end(), numberPattern()); it != std::sregex_iterator(); ++it, ++slot) {
+      const std::string v = it->str();
+      if (slot == range.size()) range.emplace_back(v, v);
+      if (std::stod(v) < std::stod(range[slot].first)) range[slot].first = v;
+      if (std::stod(v) > std::stod(range[slot].second)) range[slot].second = v;
+    }
+  }
+  const std::string& first = reasons.front();
+  std::string out;
+  std::size_t slot = 0, last = 0;
+  for (auto it = std::sregex_iterator(first.begin(), first.end(), numberPattern()); it != std::sregex_iterator(); ++it, ++slot) {
+    out += first.substr(last, static_cast<std::size_t>(it->position()) - last);
+    out += range[slot].first == range[slot].second ? range[slot].first : range[slot].first + "–" + range[slot].second;
+    last = static_cast<std::size_t>(it->position() + it->length());
+  }
+  return out + first.substr(last);
+}
 
 SummaryFiles writeSummary(const std::filesystem::path& dir) {
   const StudyMeta meta = readMeta(dir / "study.json");
   const Table t = readTable(dir / "trials.csv");
-  const int status = t.column("status");
-  const std::vector<std::string> tasks{"valve", "hotstab"};
-  // A task counts where it ran, or where the trial died before any task could report.
-  const auto ran = [&](const std::vector<std::string>& row, const std::string& task) {
-    return !row[t.column(task + "_success")].empty() || row[status] == "error" || row[status] == "crashed";
-  };
-  const auto taskOk = [&](const std::vector<std::string>& row, const std::string& task) { return row[t.column(task + "_success")] == "1"; };
-  const auto trialOk = [&](const std::vector<std::string>& row) { return row[status] == "ok"; };
-  bool taskSeen[2] = {false, false};
-  for (const auto& row : t.rows)
-    for (int k = 0; k < 2; ++k) taskSeen[k] = taskSeen[k] || !row[t.column(tasks[k] + "_success")].empty();
+  const Trials trials(t);
+  Rows all;
+  for (const Row& row : t.rows) all.push_back(&row);
 
   json s;
   s["study"] = meta.name;
   s["study_hash"] = meta.hash;
   s["trials"] = t.rows.size();
   std::map<std::string, int> statuses;
-  for (const auto& row : t.rows) statuses[row[status]]++;
+  for (const Row& row : t.rows) statuses[row[trials.status]]++;
   s["status"] = statuses;
-  int overall = 0;
-  for (const auto& row : t.rows) overall += trialOk(row);
-  s["overall"] = rate(overall, static_cast<int>(t.rows.size()));
-  for (int k = 0; k < 2; ++k) {
-    if (!taskSeen[k]) continue;
-    int n = 0, ok = 0;
-    std::vector<double> ee, target;
-    for (const auto& row : t.rows) {
-      if (!ran(row, tasks[k])) continue;
-      ++n;
-      ok += taskOk(row, tasks[k]);
-      if (const std::string& e = row[t.column(tasks[k] + "_ee_error_m")]; !e.empty()) ee.push_back(std::stod(e));
-      if (const std::string& e = row[t.column(tasks[k] + "_target_error_m")]; !e.empty()) target.push_back(std::stod(e));
-    }
-    s["tasks"][tasks[k]] = rate(ok, n);
-    s["tasks"][tasks[k]]["ee_error_m"] = distribution(ee);
-    s["tasks"][tasks[k]]["target_error_m"] = distribution(target);
-  }
-  // Per factor: levels for categorical factors, five equal-width bins for numeric ones.
+  const json whole = outcome(trials, all);
+  s["overall"] = rate(whole["successes"], whole["n"]);
+  s["tasks"] = whole.contains("tasks") ? whole["tasks"] : json::object();
+
+  // Per factor: levels or bins; and, when the study switches the controller, the same per
+  // controller setting.
+  const auto isNumeric = [](const std::string& d) { return d == "uniform" || d == "normal" || d == "truncated_normal"; };
+  std::optional<Grouping> split;
+  for (const auto& [key, dist] : meta.factors)
+    if (key == kSplitFactor && !isNumeric(dist)) split.emplace(t, key, false);
   for (const auto& [key, dist] : meta.factors) {
-    const int c = t.column(key);
-    const bool numeric = dist == "uniform" || dist == "normal" || dist == "truncated_normal";
-    std::map<std::string, std::vector<const std::vector<std::string>*>> groups;
-    std::vector<std::pair<double, double>> binRanges;
-    if (numeric && !t.rows.empty()) {
-      double lo = INFINITY, hi = -INFINITY;
-      for (const auto& row : t.rows) {
-        lo = std::min(lo, std::stod(row[c]));
-        hi = std::max(hi, std::stod(row[c]));
-      }
-      const int bins = 5;
-      const double width = hi > lo ? (hi - lo) / bins : 1.0;
-      for (const auto& row : t.rows) {
-        const int b = std::min(bins - 1, static_cast<int>((std::stod(row[c]) - lo) / width));
-        char label[64];
-        std::snprintf(label, sizeof label, "%d", b);
-        groups[label].push_back(&row);
-      }
-      for (int b = 0; b < bins; ++b) binRanges.emplace_back(lo + b * width, lo + (b + 1) * width);
-    } else {
-      for (const auto& row : t.rows) groups[row[c]].push_back(&row);
+    const Grouping grouping(t, key, isNumeric(dist));
+    s["factors"][key] = {{"distribution", dist}, {"levels", grouping.levels(trials, all)}};
+    if (!split || key == kSplitFactor) continue;
+    json by = json::array();
+    for (std::size_t v = 0; v < split->values.size(); ++v) {
+      Rows members;
+      for (const Row* row : all)
+        if (split->groupOf(*row) == static_cast<int>(v)) members.push_back(row);
+      by.push_back({{"value", split->values[v]}, {"levels", grouping.levels(trials, members)}});
     }
-    json levels = json::array();
-    for (const auto& [label, members] : groups) {
-      int ok = 0;
-      for (const auto* row : members) ok += trialOk(*row);
-      json level = rate(ok, static_cast<int>(members.size()));
-      if (numeric) {
-        const auto& r = binRanges[std::stoi(label)];
-        level["bin"] = {r.first, r.second};
-      } else {
-        level["level"] = label;
-      }
-      for (int k = 0; k < 2; ++k) {
-        if (!taskSeen[k]) continue;
-        int n = 0, tk = 0;
-        std::vector<double> ee;
-        for (const auto* row : members) {
-          if (!ran(*row, tasks[k])) continue;
-          ++n;
-          tk += taskOk(*row, tasks[k]);
-          if (const std::string& e = (*row)[t.column(tasks[k] + "_ee_error_m")]; !e.empty()) ee.push_back(std::stod(e));
-        }
-        level["tasks"][tasks[k]] = rate(tk, n);
-        level["tasks"][tasks[k]]["ee_error_m"] = distribution(ee);
-      }
-      levels.push_back(level);
-    }
-    if (numeric) {
-      std::sort(levels.begin(), levels.end(), [](const json& a, const json& b) { return a["bin"][0] < b["bin"][0]; });
-    }
-    s["factors"][key] = {{"distribution", dist}, {"levels", levels}};
+    s["factors"][key]["by"] = {{"factor", kSplitFactor}, {"groups", by}};
   }
-  // Failures ranked: by task, phase and reason (errors and crashes by their message).
-  std::map<std::tuple<std::string, std::string, std::string>, int> failures;
-  for (const auto& row : t.rows) {
-    if (row[status] == "error" || row[status] == "crashed") {
-      failures[{"-", row[status], row[t.column("error")]}]++;
+
+  // Failures ranked: by task, phase and reason (errors and crashes by their message), reasons
+  // that differ only in their numbers counted as one.
+  std::map<std::tuple<std::string, std::string, std::string>, std::vector<std::string>> failures;
+  for (const Row& row : t.rows) {
+    const std::string& st = row[trials.status];
+    if (st == "error" || st == "crashed") {
+      const std::string& e = row[t.column("error")];
+      failures[{"-", st, reasonPattern(e)}].push_back(e);
       continue;
     }
-    for (int k = 0; k < 2; ++k)
-      if (row[t.column(tasks[k] + "_success")] == "0")
-        failures[{tasks[k], row[t.column(tasks[k] + "_failed_phase")], row[t.column(tasks[k] + "_reason")]}]++;
+    for (const std::string& task : trials.tasks)
+      if (trials.at(row, task, "success") == "0") {
+        const std::string& why = trials.at(row, task, "reason");
+        failures[{task, trials.at(row, task, "failed_phase"), reasonPattern(why)}].push_back(why);
+      }
   }
-  std::vector<std::pair<int, std::tuple<std::string, std::string, std::string>>> ranked;
-  for (const auto& [what, n] : failures) ranked.emplace_back(n, what);
-  std::stable_sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::vector<std::pair<std::tuple<std::string, std::string, std::string>, std::vector<std::string>>> ranked(failures.begin(), failures.end());
+  std::stable_sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.second.size() > b.second.size(); });
   s["failures"] = json::array();
-  for (const auto& [n, what] : ranked)
-    s["failures"].push_back({{"task", std::get<0>(what)}, {"phase", std::get<1>(what)}, {"reason", std::get<2>(what)}, {"count", n}});
+  for (const auto& [what, reasons] : ranked)
+    s["failures"].push_back({{"task", std::get<0>(what)}, {"phase", std::get<1>(what)}, {"reason", joinReasons(reasons)}, {"count", reasons.size()}});
 
   SummaryFiles files{dir / "summary.json", dir / "summary.md", static_cast<int>(t.rows.size())};
   std::ofstream(files.json) << s.dump(2) << "\n";
@@ -185,35 +281,52 @@ SummaryFiles writeSummary(const std::filesystem::path& dir) {
   std::ostringstream md;
   md << "# Study " << meta.name << "\n\n" << t.rows.size() << " trials";
   for (const auto& [st, n] : statuses) md << ", " << n << " " << st;
-  md << ". Success rates with Wilson 95% intervals; errors in mm (end-effector, true minus believed).\n\n";
+  md << ". Success rates with Wilson 95% intervals; errors in mm: ee = end-effector true minus believed (the largest at the "
+        "task's waypoints), target = end-effector true minus true target at the manipulation waypoint.\n\n";
   md << "| task | success | ee error median | ee error p90 | target error median |\n|---|---|---|---|---|\n";
   md << "| all (trial) | " << percent(s["overall"]) << " | | | |\n";
-  for (const auto& task : tasks) {
-    if (!s["tasks"].contains(task)) continue;
+  for (const std::string& task : trials.tasks) {
     const json& r = s["tasks"][task];
     md << "| " << task << " | " << percent(r) << " | " << millimetres(r["ee_error_m"], "median") << " | " << millimetres(r["ee_error_m"], "p90")
        << " | " << millimetres(r["target_error_m"], "median") << " |\n";
   }
   for (const auto& [key, dist] : meta.factors) {
+    const json& factor = s["factors"][key];
     md << "\n## " << key << " (" << dist << ")\n\n| value | trials | success |";
-    for (const auto& task : tasks)
-      if (s["tasks"].contains(task)) md << " " << task << " | " << task << " ee error median |";
+    for (const std::string& task : trials.tasks) md << " " << task << " | " << task << " ee error median | " << task << " target error median |";
     md << "\n|---|---|---|";
-    for (const auto& task : tasks)
-      if (s["tasks"].contains(task)) md << "---|---|";
+    for (std::size_t k = 0; k < trials.tasks.size(); ++k) md << "---|---|---|";
     md << "\n";
-    for (const json& level : s["factors"][key]["levels"]) {
-      std::string label;
-      if (level.contains("bin")) {
-        char b[64];
-        std::snprintf(b, sizeof b, "%.4g … %.4g", level["bin"][0].get<double>(), level["bin"][1].get<double>());
-        label = b;
-      } else {
-        label = level["level"];
+    for (const json& level : factor["levels"]) {
+      md << "| " << levelLabel(level) << " | " << level["n"].get<int>() << " | " << percent(level) << " |";
+      for (const std::string& task : trials.tasks) {
+        const json& r = level["tasks"][task];
+        md << " " << percent(r) << " | " << millimetres(r["ee_error_m"], "median") << " | " << millimetres(r["target_error_m"], "median") << " |";
       }
-      md << "| " << label << " | " << level["n"].get<int>() << " | " << percent(level) << " |";
-      for (const auto& task : tasks)
-        if (s["tasks"].contains(task)) md << " " << percent(level["tasks"][task]) << " | " << millimetres(level["tasks"][task]["ee_error_m"], "median") << " |";
+      md << "\n";
+    }
+    if (!factor.contains("by")) continue;
+    // One row per level, the controller's settings side by side.
+    md << "\n### " << key << ", by " << kSplitFactor << "\n\n| value |";
+    for (const json& g : factor["by"]["groups"])
+      md << " " << g["value"].get<std::string>() << ": success | ee error median | target error median |";
+    md << "\n|---|";
+    for (std::size_t k = 0; k < factor["by"]["groups"].size(); ++k) md << "---|---|---|";
+    md << "\n";
+    for (const json& level : factor["levels"]) {
+      const std::string label = levelLabel(level);
+      md << "| " << label << " |";
+      for (const json& g : factor["by"]["groups"]) {
+        const auto it = std::find_if(g["levels"].begin(), g["levels"].end(), [&](const json& l) { return levelLabel(l) == label; });
+        if (it == g["levels"].end()) {
+          md << " - | - | - |";
+          continue;
+        }
+        // The first task's errors (the trial's success covers both).
+        const json errors = trials.tasks.empty() ? json::object() : (*it)["tasks"][trials.tasks.front()];
+        md << " " << percent(*it) << " | " << (errors.empty() ? "-" : millimetres(errors["ee_error_m"], "median")) << " | "
+           << (errors.empty() ? "-" : millimetres(errors["target_error_m"], "median")) << " |";
+      }
       md << "\n";
     }
   }

@@ -1,10 +1,13 @@
 #pragma once
 // The summary of a study folder: success rates per task with Wilson 95% intervals, overall and per
-// factor level (categorical factors) or bin (numeric factors, five equal-width bins), failing
-// phases and reasons ranked, and error distributions. Made from study.json and trials.csv alone,
-// so `panelsim report DIR` remakes it for a merged or resumed folder.
+// factor level (categorical factors, in numeric order when the values are numbers) or bin
+// (numeric factors, five equal-width bins), each also per setting of the visual kinematic
+// controller when the study switches it; failing phases and reasons ranked, and error
+// distributions. Made from study.json and trials.csv alone, so `panelsim report DIR` remakes it
+// for a merged or resumed folder.
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace panelsim::study {
 
@@ -12,6 +15,12 @@ struct SummaryFiles {
   std::filesystem::path json, markdown;
   int trials = 0;
 };
+
+// Failure reasons that differ only in their numbers are one kind of failure: reasonPattern is
+// the reason with each number replaced by '#', joinReasons writes reasons of one pattern as one,
+// each number as the range it took ("still 2.0–3.1 cm away (believed): not done within 30 s").
+std::string reasonPattern(const std::string& reason);
+std::string joinReasons(const std::vector<std::string>& reasons);
 
 // Writes DIR/summary.json and DIR/summary.md.
 SummaryFiles writeSummary(const std::filesystem::path& dir);

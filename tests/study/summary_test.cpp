@@ -1,0 +1,64 @@
+#include "study/summary.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "study/study_support.hpp"
+
+using namespace panelsim;
+
+TEST(FailureReasons, ThoseDifferingInTheirNumbersAreOneWithRanges) {
+  EXPECT_EQ(study::reasonPattern("still 2.0 cm away (believed): not done within 30 s"), "still # cm away (believed): not done within # s");
+  EXPECT_EQ(study::reasonPattern("at -1.5 rad"), "at # rad");
+  EXPECT_EQ(study::joinReasons({"still 2.0 cm away: 30 s", "still 3.1 cm away: 30 s", "still 0.4 cm away: 30 s"}), "still 0.4–3.1 cm away: 30 s");
+  EXPECT_EQ(study::joinReasons({"the marker was not seen"}), "the marker was not seen");
+}
+
+namespace {
+
+void writeFolder(const std::filesystem::path& dir, const std::string& factorsJson, const std::string& header, const std::vector<std::string>& rows) {
+  std::ofstream(dir / "study.json") << R"({"name": "t", "study_hash": "0", "study_file": "x", "trials": )" << rows.size()
+                                    << R"(, "shard": 1, "shard_count": 1, "factors": )" << factorsJson << "}\n";
+  std::ofstream csv(dir / "trials.csv");
+  csv << header << "\n";
+  for (const auto& r : rows) csv << r << "\n";
+}
+
+std::string row(int index, const std::string& offset, const std::string& vkc, bool ok, const std::string& reason = "") {
+  return std::to_string(index) + ",1," + offset + "," + vkc + "," + (ok ? "ok" : "failed") + ",," + (ok ? "1,," : "0,reach_manipulation,") +
+         reason + ",10,0.005,0.004,,,,,,,10,1.0";
+}
+
+}  // namespace
+
+TEST(Summary, LevelsInNumericOrderAndSplitByTheController) {
+  const auto dir = test::freshDir("summary_split");
+  const std::string header =
+      "index,seed,arm.encoders.offset,controller.visual_kinematic_controller,status,error,valve_success,valve_failed_phase,valve_reason,"
+      "valve_duration_s,valve_ee_error_m,valve_target_error_m,hotstab_success,hotstab_failed_phase,hotstab_reason,hotstab_duration_s,"
+      "hotstab_ee_error_m,hotstab_target_error_m,simulated_time_s,wall_time_s";
+  writeFolder(dir, R"([{"key": "arm.encoders.offset", "distribution": "levels"}, {"key": "controller.visual_kinematic_controller", "distribution": "levels"}])",
+              header,
+              {row(0, "0", "true", true), row(1, "10deg", "true", true), row(2, "5deg", "true", true), row(3, "0", "false", true),
+               row(4, "10deg", "false", false, "still 2.0 cm away"), row(5, "5deg", "false", false, "still 3.1 cm away")});
+  study::writeSummary(dir);
+  std::ifstream in(dir / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  const auto& levels = s["factors"]["arm.encoders.offset"]["levels"];
+  ASSERT_EQ(levels.size(), 3u);
+  EXPECT_EQ(levels[0]["level"], "0");
+  EXPECT_EQ(levels[1]["level"], "5deg");
+  EXPECT_EQ(levels[2]["level"], "10deg");
+  const auto& by = s["factors"]["arm.encoders.offset"]["by"];
+  EXPECT_EQ(by["factor"], "controller.visual_kinematic_controller");
+  ASSERT_EQ(by["groups"].size(), 2u);
+  EXPECT_EQ(by["groups"][0]["value"], "true");
+  EXPECT_EQ(by["groups"][0]["levels"][2]["rate"], 1.0);
+  EXPECT_EQ(by["groups"][1]["levels"][2]["rate"], 0.0);
+  EXPECT_FALSE(s["factors"]["controller.visual_kinematic_controller"].contains("by"));
+  ASSERT_EQ(s["failures"].size(), 1u);
+  EXPECT_EQ(s["failures"][0]["count"], 2);
+  EXPECT_EQ(s["failures"][0]["reason"], "still 2.0–3.1 cm away");
+}
