@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Plots of a study folder (summary.json and trials.csv), written beside them:
-success against each factor with its Wilson 95% band, histograms of the end-effector errors,
-and the visual kinematic controller on against off when the study varies it.
+success and end-effector error against each factor (with its Wilson 95% band; one curve per
+setting of the visual kinematic controller when the study varies it), histograms of the
+end-effector errors, and the controller on against off.
 Run by `panelsim study` and `panelsim report`; needs Debian's python3-matplotlib."""
 import csv
 import json
@@ -14,6 +15,110 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
+SPLIT = "controller.visual_kinematic_controller"
+
+
+def split_label(value):
+    return "VKC on" if value in ("true", "1", "yes") else "VKC off" if value in ("false", "0", "no") else value
+
+
+def positions(levels):
+    """x positions and tick labels of a factor's levels: bin centres, numbers (degrees when any
+    level is written in degrees), or evenly spaced categories."""
+    if "bin" in levels[0]:
+        return [(l["bin"][0] + l["bin"][1]) / 2 for l in levels], None, ""
+    labels = [l["level"] for l in levels]
+    degrees = any(v.endswith("deg") for v in labels)
+    xs = []
+    for v in labels:
+        try:
+            xs.append(float(v[:-3]) if v.endswith("deg") else float(v) * (57.29577951308232 if degrees else 1.0))
+        except ValueError:
+            return list(range(len(labels))), labels, ""
+    return xs, labels, " (deg)" if degrees else ""
+
+
+def curves_of(summary, factor):
+    """(name, levels, picker) per curve: one per controller setting when the factor is split by it,
+    else one per task (and the whole trial when there are two)."""
+    tasks = list(summary.get("tasks", {}))
+    if "by" in factor:
+        first = tasks[0] if tasks else None
+        return [(split_label(g["value"]), g["levels"], lambda l: l, (lambda l, t=first: l["tasks"][t]) if first else None)
+                for g in factor["by"]["groups"]]
+    curves = [(t, factor["levels"], (lambda l, t=t: l["tasks"][t]), (lambda l, t=t: l["tasks"][t])) for t in tasks]
+    if len(curves) > 1:
+        curves.insert(0, ("both tasks", factor["levels"], lambda l: l, None))
+    return curves
+
+
+def plot_factor(folder, summary, key, factor, written):
+    levels = factor["levels"]
+    if not levels:
+        return
+    _, ticks, unit = positions(levels)
+    curves = curves_of(summary, factor)
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for name, curve_levels, picker, _ in curves:
+        if not curve_levels:
+            continue
+        xs, _, _ = positions(curve_levels)
+        rate = [100 * picker(l)["rate"] for l in curve_levels]
+        low = [100 * picker(l)["wilson95"][0] for l in curve_levels]
+        high = [100 * picker(l)["wilson95"][1] for l in curve_levels]
+        ax.plot(xs, rate, marker="o", label=name)
+        ax.fill_between(xs, low, high, alpha=0.2)
+    if ticks:
+        xs, _, _ = positions(levels)
+        ax.set_xticks(xs)
+        ax.set_xticklabels(ticks)
+    ax.set_xlabel(key + unit)
+    ax.set_ylabel("success (%), Wilson 95% band")
+    ax.set_ylim(-5, 105)
+    ax.grid(alpha=0.3)
+    ax.legend()
+    ax.set_title("%s: success against %s" % (summary["study"], key), fontsize=10)
+    name = "success_vs_%s.png" % key.replace(".", "_")
+    fig.tight_layout()
+    fig.savefig(os.path.join(folder, name), dpi=110)
+    plt.close(fig)
+    written.append(name)
+
+    # End-effector error (true minus believed): median with a bar up to p90, per curve.
+    fig, ax = plt.subplots(figsize=(6, 4))
+    highest, lowest = 0.0, float("inf")
+    for name, curve_levels, _, errors in curves:
+        if errors is None:
+            continue
+        pts = [(x, errors(l)["ee_error_m"]) for x, l in zip(positions(curve_levels)[0], curve_levels) if errors(l)["ee_error_m"].get("n")]
+        if not pts:
+            continue
+        xs = [x for x, _ in pts]
+        med = [1000 * d["median"] for _, d in pts]
+        p90 = [1000 * d["p90"] for _, d in pts]
+        ax.errorbar(xs, med, yerr=[[0] * len(med), [h - m for h, m in zip(p90, med)]], marker="o", capsize=3, label=name + " (median, bar to p90)")
+        highest = max(highest, max(p90))
+        lowest = min([lowest] + [m for m in med if m > 0.01])  # below 0.01 mm: exact (encoders without error)
+    if highest > 0:
+        if lowest < float("inf") and highest / lowest > 30:
+            ax.set_yscale("log")
+            ax.set_ylim(bottom=lowest / 2)
+        if ticks:
+            xs, _, _ = positions(levels)
+            ax.set_xticks(xs)
+            ax.set_xticklabels(ticks)
+        ax.set_xlabel(key + unit)
+        ax.set_ylabel("end-effector error, true − believed (mm)")
+        ax.grid(alpha=0.3, which="both")
+        ax.legend()
+        ax.set_title("%s: end-effector error against %s" % (summary["study"], key), fontsize=10)
+        name = "errors_vs_%s.png" % key.replace(".", "_")
+        fig.tight_layout()
+        fig.savefig(os.path.join(folder, name), dpi=110)
+        written.append(name)
+    plt.close(fig)
+
+
 def main(folder):
     with open(os.path.join(folder, "summary.json")) as f:
         summary = json.load(f)
@@ -21,35 +126,7 @@ def main(folder):
         rows = list(csv.DictReader(f))
     written = []
     for key, factor in summary.get("factors", {}).items():
-        levels = factor["levels"]
-        if not levels:
-            continue
-        numeric = "bin" in levels[0]
-        xs = [(l["bin"][0] + l["bin"][1]) / 2 if numeric else i for i, l in enumerate(levels)]
-        fig, ax = plt.subplots(figsize=(6, 4))
-        curves = [(t, (lambda t: lambda l: l["tasks"][t])(t)) for t in summary.get("tasks", {})]
-        if len(curves) > 1:
-            curves.insert(0, ("both tasks", lambda l: l))
-        for name, picker in curves:
-            rate = [100 * picker(l)["rate"] for l in levels]
-            low = [100 * picker(l)["wilson95"][0] for l in levels]
-            high = [100 * picker(l)["wilson95"][1] for l in levels]
-            ax.plot(xs, rate, marker="o", label=name)
-            ax.fill_between(xs, low, high, alpha=0.2)
-        if not numeric:
-            ax.set_xticks(xs)
-            ax.set_xticklabels([l["level"] for l in levels])
-        ax.set_xlabel(key)
-        ax.set_ylabel("success (%), Wilson 95% band")
-        ax.set_ylim(-5, 105)
-        ax.grid(alpha=0.3)
-        ax.legend()
-        ax.set_title("%s: success against %s" % (summary["study"], key), fontsize=10)
-        name = "success_vs_%s.png" % key.replace(".", "_")
-        fig.tight_layout()
-        fig.savefig(os.path.join(folder, name), dpi=110)
-        plt.close(fig)
-        written.append(name)
+        plot_factor(folder, summary, key, factor, written)
 
     tasks = [t for t in ("valve", "hotstab") if t in summary.get("tasks", {})]
     if tasks:
@@ -65,7 +142,7 @@ def main(folder):
         plt.close(fig)
         written.append("errors_hist.png")
 
-    key = "controller.visual_kinematic_controller"
+    key = SPLIT
     if key in summary.get("factors", {}) and tasks:
         fig, ax = plt.subplots(figsize=(6, 3.8))
         groups = {}
