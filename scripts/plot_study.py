@@ -54,7 +54,7 @@ def curves_of(summary, factor):
 
 def plot_factor(folder, summary, key, factor, written):
     levels = factor["levels"]
-    if not levels:
+    if not levels or factor.get("distribution") == "fixed":
         return
     _, ticks, unit = positions(levels)
     curves = curves_of(summary, factor)

@@ -290,7 +290,13 @@ SummaryFiles writeSummary(const std::filesystem::path& dir) {
     md << "| " << task << " | " << percent(r) << " | " << millimetres(r["ee_error_m"], "median") << " | " << millimetres(r["ee_error_m"], "p90")
        << " | " << millimetres(r["target_error_m"], "median") << " |\n";
   }
+  std::string fixed;
+  for (const auto& [key, dist] : meta.factors)
+    if (dist == "fixed" && !s["factors"][key]["levels"].empty())
+      fixed += (fixed.empty() ? "" : ", ") + key + " = " + s["factors"][key]["levels"][0]["level"].get<std::string>();
+  if (!fixed.empty()) md << "\nFixed for every trial: " << fixed << ".\n";
   for (const auto& [key, dist] : meta.factors) {
+    if (dist == "fixed") continue;  // one level: the overall rates
     const json& factor = s["factors"][key];
     md << "\n## " << key << " (" << dist << ")\n\n| value | trials | success |";
     for (const std::string& task : trials.tasks) md << " " << task << " | " << task << " ee error median | " << task << " target error median |";
