@@ -35,7 +35,7 @@ def positions(levels):
             xs.append(float(v[:-3]) if v.endswith("deg") else float(v) * (57.29577951308232 if degrees else 1.0))
         except ValueError:
             return list(range(len(labels))), labels, ""
-    return xs, labels, " (deg)" if degrees else ""
+    return xs, None, " (deg)" if degrees else ""
 
 
 def curves_of(summary, factor):
@@ -84,33 +84,36 @@ def plot_factor(folder, summary, key, factor, written):
     plt.close(fig)
     written.append(name)
 
-    # End-effector error (true minus believed): median with a bar up to p90, per curve.
+    # End-effector errors: true minus believed (solid) and true minus target at the manipulation
+    # waypoint (dashed), medians with a bar up to p90, per curve. Exact zeros (encoders without
+    # error, VKC off) have no place on a log axis and are left out.
     fig, ax = plt.subplots(figsize=(6, 4))
-    highest, lowest = 0.0, float("inf")
-    for name, curve_levels, _, errors in curves:
+    values = []
+    for i, (name, curve_levels, _, errors) in enumerate(curves):
         if errors is None:
             continue
-        pts = [(x, errors(l)["ee_error_m"]) for x, l in zip(positions(curve_levels)[0], curve_levels) if errors(l)["ee_error_m"].get("n")]
-        if not pts:
-            continue
-        xs = [x for x, _ in pts]
-        med = [1000 * d["median"] for _, d in pts]
-        p90 = [1000 * d["p90"] for _, d in pts]
-        ax.errorbar(xs, med, yerr=[[0] * len(med), [h - m for h, m in zip(p90, med)]], marker="o", capsize=3, label=name + " (median, bar to p90)")
-        highest = max(highest, max(p90))
-        lowest = min([lowest] + [m for m in med if m > 0.01])  # below 0.01 mm: exact (encoders without error)
-    if highest > 0:
-        if lowest < float("inf") and highest / lowest > 30:
+        for column, style, what in (("ee_error_m", "-", "true − believed"), ("target_error_m", "--", "true − target")):
+            pts = [(x, errors(l)[column]) for x, l in zip(positions(curve_levels)[0], curve_levels)
+                   if errors(l)[column].get("n") and errors(l)[column]["median"] > 1e-5]
+            if not pts:
+                continue
+            xs = [x for x, _ in pts]
+            med = [1000 * d["median"] for _, d in pts]
+            p90 = [1000 * d["p90"] for _, d in pts]
+            ax.errorbar(xs, med, yerr=[[0] * len(med), [h - m for h, m in zip(p90, med)]], marker="o", linestyle=style, capsize=3, color="C%d" % i,
+                        label="%s, %s" % (name, what))
+            values += med + p90
+    if values:
+        if max(values) / min(values) > 30:
             ax.set_yscale("log")
-            ax.set_ylim(bottom=lowest / 2)
         if ticks:
             xs, _, _ = positions(levels)
             ax.set_xticks(xs)
             ax.set_xticklabels(ticks)
         ax.set_xlabel(key + unit)
-        ax.set_ylabel("end-effector error, true − believed (mm)")
+        ax.set_ylabel("end-effector error (mm): median, bar to p90")
         ax.grid(alpha=0.3, which="both")
-        ax.legend()
+        ax.legend(fontsize=8)
         ax.set_title("%s: end-effector error against %s" % (summary["study"], key), fontsize=10)
         name = "errors_vs_%s.png" % key.replace(".", "_")
         fig.tight_layout()
