@@ -4,14 +4,15 @@
 #   bench/study_bench.sh [CORNERS_TRIALS [IMAGE_TRIALS]]     (default 24 and 12)
 # Trials per second are the runner's own (its last progress line: the trials alone, without the
 # summary and plots written after them); CPU seconds per trial are the children's user + system
-# time (GNU time), which a loaded machine does not inflate. The load average is printed before
-# each run: on a shared machine compare runs made under the same load.
+# time (GNU time), which a loaded machine does not inflate much; cores_used is that CPU time over
+# the wall time: below the thread count, other work had the cores. The load average is printed
+# before each run: on a shared machine compare runs made under the same load.
 set -eu
 root=$(cd "$(dirname "$0")/.." && pwd)
 panelsim=${PANELSIM:-$root/build/panelsim}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-printf '%-8s %7s %6s %9s %10s %12s %13s\n' mode threads trials wall_s trials/s cpu_s/trial load_before
+printf '%-8s %7s %6s %9s %10s %12s %11s %13s\n' mode threads trials wall_s trials/s cpu_s/trial cores_used load_before
 for spec in "corners ${1:-24}" "image ${2:-12}"; do
   set -- $spec
   mode=$1 trials=$2
@@ -24,7 +25,8 @@ for spec in "corners ${1:-24}" "image ${2:-12}"; do
     rate=$(grep -o '[0-9.]* trials/s' "$tmp/progress" | tail -1 | cut -d' ' -f1)
     read -r wall user sys < "$tmp/time"
     cpu=$(echo "$user $sys $trials" | awk '{printf "%.3f", ($1 + $2) / $3}')
-    printf '%-8s %7s %6s %9s %10s %12s %13s\n' "$mode" "$threads" "$trials" "$wall" "$rate" "$cpu" "$load"
+    cores=$(echo "$user $sys $wall" | awk '{printf "%.2f", ($1 + $2) / $3}')
+    printf '%-8s %7s %6s %9s %10s %12s %11s %13s\n' "$mode" "$threads" "$trials" "$wall" "$rate" "$cpu" "$cores" "$load"
     eval "rate_${mode}_$threads=$rate"
   done
   eval "r1=\$rate_${mode}_1 r2=\$rate_${mode}_2"
