@@ -1,5 +1,6 @@
 // panelsim: simulated autonomous underwater intervention on a subsea panel.
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <iostream>
 
 #include "cli/commands.hpp"
@@ -38,6 +39,10 @@ int main(int argc, char** argv) {
   } catch (const panelsim::cli::ExitStatus& e) {
     return e.status;
   } catch (const panelsim::core::InputError& e) {
+    std::cerr << "panelsim: " << e.what() << "\n";
+    return 2;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // An output folder that cannot be made or written (a path given on the command line).
     std::cerr << "panelsim: " << e.what() << "\n";
     return 2;
   }

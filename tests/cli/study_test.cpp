@@ -77,3 +77,11 @@ TEST(Study, MergeRefusesShardsOfAnotherStudyFile) {
   EXPECT_NE(r.output.find("its study file differs"), std::string::npos) << r.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "m" / "trials.csv"));
 }
+
+TEST(Study, AnOutputFolderThatCannotBeMadeIsBadInput) {
+  const auto dir = scratchDir("study_bad_out");
+  const RunResult r = runPanelsim("study " + tinyStudy(dir, 5).string() + " --out /proc/panelsim_cannot_be_made");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  EXPECT_NE(r.output.find("/proc/panelsim_cannot_be_made"), std::string::npos) << r.output;
+}
