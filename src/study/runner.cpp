@@ -12,6 +12,7 @@
 #include <map>
 #include <set>
 
+#include "study/merge.hpp"
 #include "study/sampling.hpp"
 #include "study/study_meta.hpp"
 #include "study/trial_row.hpp"
@@ -103,6 +104,28 @@ class Progress {
   Clock::time_point start_;
   bool tty_;
 };
+
+// Rows are appended as trials finish; once all have, the file is rewritten in index order (to a
+// new file renamed over the old, so a kill leaves one or the other), so that runs with any thread
+// count give the same file, wall times aside.
+void sortByIndex(const std::filesystem::path& csv) {
+  const std::vector<std::string> rows = sortedRows(csv);
+  std::string text;
+  for (const std::string& row : rows) text += row + "\n";
+  const std::filesystem::path sorted = csv.string() + ".sorted";
+  const int fd = ::open(sorted.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd < 0) return;  // the appended file stays, complete
+  std::size_t written = 0;
+  while (written < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + written, text.size() - written);
+    if (n <= 0) break;
+    written += static_cast<std::size_t>(n);
+  }
+  const bool ok = written == text.size() && ::fsync(fd) == 0;
+  ::close(fd);
+  if (ok) std::filesystem::rename(sorted, csv);
+  else std::filesystem::remove(sorted);
+}
 
 }  // namespace
 
@@ -221,6 +244,7 @@ RunSummary runStudy(const StudySpec& spec, const RunOptions& options, const std:
     }
   }
   ::close(fd);
+  sortByIndex(csv);
   return summary;
 }
 

@@ -4,6 +4,7 @@
 // goes on; OMPL's process-wide seed cannot leak between trials; and the numbers do not depend on
 // how many run at once. Each finished trial is appended to trials.csv at once (one write, then
 // fsync), so an interrupted study loses nothing that finished, and --resume skips what is there.
+// When all trials have run, trials.csv is rewritten in index order.
 #include <cstdint>
 #include <filesystem>
 #include <functional>

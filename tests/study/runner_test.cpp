@@ -60,6 +60,11 @@ TEST(Runner, TheSameRowsForOneThreadTwoThreadsAndThreeShards) {
   ASSERT_EQ(one.size(), 13u);
   EXPECT_EQ(one, withoutWallTime(study::sortedRows(base / "two" / "trials.csv")));
   EXPECT_EQ(one, withoutWallTime(study::sortedRows(base / "merged" / "trials.csv")));
+  // The two-thread run's file itself is in index order once the study has finished.
+  std::ifstream two(base / "two" / "trials.csv");
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(two, line);) lines.push_back(line);
+  EXPECT_EQ(withoutWallTime(lines), one);
 }
 
 TEST(Runner, ATrialThatThrowsOrCrashesIsARowAndTheStudyGoesOn) {
