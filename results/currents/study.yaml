@@ -1,9 +1,9 @@
 # The docked vehicle of the harbour world under a current of mean speed 0–1 m/s with
 # Gauss–Markov gusts (the speed's stationary sigma 0.05, 0.15 or 0.25 m/s, correlation time 5 s)
-# and the harbour's slow tidal swing; valve task, visual kinematic controller on. A grid: four
+# and the harbour's slow tidal swing; both tasks, visual kinematic controller on. A grid: four
 # trials of every (mean, sigma), twelve per mean speed.
 world: ../../worlds/harbour.yaml
-tasks: valve
+tasks: both
 trials: 72
 seed: 11
 factors:

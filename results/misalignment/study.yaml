@@ -1,8 +1,8 @@
 # The panel misaligned with the arm: yawed about the vertical through its centre (−90° is
-# aligned, the tank's) and moved sideways (y = 0.05 m is aligned); valve task. The base world is
+# aligned, the tank's) and moved sideways (y = 0.05 m is aligned); both tasks. The base world is
 # tank_misaligned.yaml for its explicit panel pose, put back at the aligned x and z.
 world: ../../worlds/tank_misaligned.yaml
-tasks: valve
+tasks: both
 trials: 98
 seed: 17
 factors:

@@ -1,6 +1,6 @@
 # The paper's central claim as a curve: success and end-effector error against an encoder offset
-# of 0–10° (the same on every joint), with the visual kinematic controller on and off; valve
-# task in the tank.
+# of 0–10° (the same on every joint), with the visual kinematic controller on and off; both
+# tasks in the tank.
 #
 # The offset appears at 0.5 s (arm.encoders.offset_time): after the controller has calibrated
 # bMc on the first detection of the gripper marker (t = 0, with the arm calibrated, as the paper
@@ -9,7 +9,7 @@
 # the gripper is matched to the object within that wrong frame, and what fails is the 4-DOF
 # arm's reach of a pose that frame asks for; that is another study.
 world: ../../worlds/tank.yaml
-tasks: valve
+tasks: both
 trials: 140
 seed: 7
 factors:

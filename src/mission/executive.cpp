@@ -165,11 +165,12 @@ bool Executive::reachWaypoint(const std::string& phase, const std::string& name,
   begin(phase);
   const core::Vec3 target = waypoint(name);
   // A waypoint beyond the arm fails at once, rather than after the servo has pushed at the joint
-  // limits until its timeout. (Within the tolerance of it is near enough: the servo stops there.)
+  // limits until its timeout. (Within the tolerance of it is near enough: the servo stops there.
+  // A push that ends on a stall aims past where it will stop, so its target may lie beyond.)
   const model::IkResult ik =
       world_.analyticIk ? model::solvePoseIk(world_.arm, core::poseFromRt(bMo_.linear(), target), robot_.joints(), &*world_.analyticIk)
                         : model::solvePositionIkNumeric(world_.arm, target, wristHold_, robot_.joints());
-  if (!ik.solved() && ik.positionError > tolerance) {
+  if (!stallExit && !ik.solved() && ik.positionError > tolerance) {
     return end(false, format("out of reach (believed): the arm's nearest point is %.1f cm from it", 100.0 * ik.positionError));
   }
   const double start = port_.time();
