@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "physics/test_support.hpp"
 
 using namespace panelsim;
@@ -108,6 +111,12 @@ TEST(HotStab, TheArmUnplugsAndPlugsItWithAClosedGrasp) {
   test::run(physics, 2.0);  // held against its weight
   const core::Pose eMhLater = physics.state().wMl[world->arm.tipLink].inverse() * physics.state().wMh;
   EXPECT_LT((eMh.translation() - eMhLater.translation()).norm(), 1e-3);
+  // Nor does it turn in the jaws (an explicit grip spring against the connector's small roll
+  // inertia spun it there), so it stays within the socket's capture cone for the way back in.
+  EXPECT_LT(core::rotationAngleBetween(eMh.linear(), eMhLater.linear()), 1.0 * M_PI / 180.0);
+  const core::Mat3 wRs = (world->spec.panel.wMp * world->spec.panel.hotstab.pMo).linear();
+  const double tilt = std::acos(std::clamp(physics.state().wMh.linear().col(2).dot(wRs.col(2)), -1.0, 1.0));
+  EXPECT_LT(tilt, world->spec.physics.captureAngle);
 
   // Plug: back in and a centimetre further, pushing it home past the detent.
   test::driveTo(physics, model::Task::HotStab, task.waypointOffset("plug"), 0.0, 8.0);
