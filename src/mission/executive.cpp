@@ -124,8 +124,8 @@ bool Executive::initialiseVisualController() {
   return end(true);
 }
 
-bool Executive::locateObject(double seconds) {
-  begin("locate_object");
+bool Executive::locateObject(const std::string& phase, double seconds) {
+  begin(phase);
   robot_.objects().start(task_);
   port_.setObjectDetection(true);
   const double start = port_.time();

@@ -31,7 +31,7 @@ class Executive {
   // Waits for a detection of the gripper marker and calibrates bMc with it.
   bool initialiseVisualController();
   // Starts the object service and averages its estimates over `seconds` of frames: bMo.
-  bool locateObject(double seconds);
+  bool locateObject(const std::string& phase, double seconds);
   void stopObjectService();
   // A step that takes no simulated time (planning runs between ticks): recorded as a phase.
   bool recordInstant(const std::string& phase, bool ok, const std::string& reason = "");

@@ -59,6 +59,10 @@ bool hotstab(ProcedureContext& c) {
   if (!x.reachWaypoint("reach_manipulation", "manipulation", spec.manipulationTolerance)) return false;
   if (!x.moveGripper("close_gripper", 0.0)) return false;
   if (!x.reachWaypoint("unplug", "unplug", spec.manipulationTolerance)) return false;
+  if (spec.relocateSocket) {
+    if (!x.locateObject("relocate_socket", kLocateSeconds)) return false;
+    x.stopObjectService();
+  }
   // Plug 1 cm deeper than the grasp to push the connector past its detent: done when it gets
   // there or stalls against the seat (the referee judges whether it is home).
   if (!x.reachWaypoint("plug", "plug", kPushTolerance, true)) return false;
@@ -76,7 +80,7 @@ bool runProcedure(model::Task task, bool firstTask, ProcedureContext& c) {
   } else if (!x.moveToPosture("move_to_initial_posture", c.world.initialArmPosture(task))) {
     return false;
   }
-  if (!x.locateObject(kLocateSeconds)) return false;
+  if (!x.locateObject("locate_object", kLocateSeconds)) return false;
   if (!approach(task, c)) return false;
   return task == model::Task::Valve ? valve(c) : hotstab(c);
 }

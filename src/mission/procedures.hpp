@@ -6,8 +6,12 @@
 //            locate_object → (plan_approach → approach_path →) reach_pre_manipulation →
 //            open_gripper → stop_object_service → reach_manipulation → ...
 //   valve:   ... turn_right → turn_left → back_to_pre_manipulation
-//   hotstab: ... close_gripper → unplug → plug → release → back_to_pre_manipulation
+//   hotstab: ... close_gripper → unplug → (relocate_socket → stop_object_service →) plug →
+//            release → back_to_pre_manipulation
 //
+// relocate_socket is this project's addition (controller.relocate_socket, on by default): with
+// the connector out, the socket's marker is clear and the socket is located again, so a base
+// that swayed since the first sighting does not make the connector miss the funnel.
 // Turning stops at the wrist current threshold (controller.valve_stop: current) or after the
 // valve's range (position, as the paper did in simulation).
 #include <memory>

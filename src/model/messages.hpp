@@ -36,7 +36,7 @@ struct TrueState {
   double connectorDepth = 0.0;                       // m inserted; insertionLength when seated
   bool connectorSeated = true;
   GraspTarget grasp = GraspTarget::None;
-  bool armPanelContact = false;                      // any arm link touching the panel or a device outside a grasp
+  bool armPanelContact = false;                      // an arm link on the panel or socket, or a link other than the gripper's on a device
   std::string contactDescription;                    // e.g. "part3–panel", when armPanelContact
   std::string fault;                                 // numerical failure (a NaN, divergence); empty when sound
 };

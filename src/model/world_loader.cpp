@@ -365,6 +365,7 @@ void readController(YamlMap m, ControllerSpec& c, Locations& where) {
   where[m.keyPath("preferred_posture")] = m.location("preferred_posture");
   m.read("preferred_posture", c.preferredPosture);
   m.read("visual_kinematic_controller", c.visualKinematicController);
+  m.read("relocate_socket", c.relocateSocket);
   m.readChoice<ApproachMode>("approach", c.approach, {{"planned", ApproachMode::Planned}, {"direct", ApproachMode::Direct}});
   m.read("planner", c.planner);
   m.read("planning_time", c.planningTime, Bound::positive());

@@ -310,6 +310,10 @@ struct ControllerSpec {
   double damping = 0.02;           // of the pseudo-inverse
   std::vector<double> preferredPosture{0.0, 0.78, 0.78, 1.57};
   bool visualKinematicController = true;
+  // Hot-stab: locate the socket again once the connector is out, before plugging it back (the
+  // hand and connector are then clear of its marker). The paper locates it once, before
+  // manipulation; on a swaying base that estimate goes stale and the connector misses the funnel.
+  bool relocateSocket = true;
   ApproachMode approach = ApproachMode::Planned;
   std::string planner = "RRTConnect";  // for planned approaches (planners/default.yaml names)
   double planningTime = 1.0;           // s of planning per approach

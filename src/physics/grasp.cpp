@@ -67,7 +67,7 @@ void Grasp::update() {
 
 void Grasp::setGripperContacts(btCollisionObject& object, bool enabled) {
   btOverlappingPairCache* pairs = dynamics_.getBroadphase()->getOverlappingPairCache();
-  for (const int body : {arm_.palmBody(), arm_.jawBody(0), arm_.jawBody(1)}) {
+  for (const int body : {arm_.jawBody(0), arm_.jawBody(1)}) {
     btCollisionObject* part = arm_.collider(body);
     if (!part) continue;
     part->setIgnoreCollisionCheck(&object, !enabled);
@@ -93,7 +93,8 @@ void Grasp::hold(const Object& object) {
   heldObject_ = &object;
   held_ = object.target;
   // The grip stands for the jaws' contacts with what they hold: jaws pressing a cylinder between
-  // their converging faces would lever it in the grip without end.
+  // their converging faces would lever it in the grip without end. (The palm still collides with
+  // it, so a held object never sinks into the hand.)
   setGripperContacts(object.device->body(), false);
   arm_.setJawStop(arm_.jaw());
 }

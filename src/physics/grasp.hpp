@@ -8,8 +8,8 @@
 // object in the jaws for good (the grip slips). So a held connector follows the
 // hand, and a socket can still steer it to its axis when the arm holds it a few degrees off. It is
 // released as soon as the gripper is commanded to open from where the jaws are: the grip lasts
-// only while they squeeze. While an object is held, the palm and jaws do not collide with it (the
-// grip stands for those contacts) and the jaws stay at the opening they gripped at. Jaws that
+// only while they squeeze. While an object is held, the jaws do not collide with it (the grip stands
+// for those contacts) and stay at the opening they gripped at; the palm still does. Jaws that
 // close on nothing close fully.
 #include <memory>
 #include <vector>
@@ -45,7 +45,7 @@ class Grasp {
   };
   bool jawTouches(const btCollisionObject* jaw, const Object& object) const;
   void hold(const Object& object);
-  // Contacts between the gripper (palm and jaws) and an object, off while it is held.
+  // Contacts between the jaws and an object, off while it is held.
   void setGripperContacts(btCollisionObject& object, bool enabled);
   void release();
 

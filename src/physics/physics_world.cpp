@@ -239,7 +239,9 @@ void PhysicsWorld::publish() {
   out.grasp = s.grasp->held();
 
   // Arm contacts that are not manipulation: any arm link on the panel or socket, and any link
-  // but the jaws on a device.
+  // but the gripper's (jaws and palm) on a device. The gripper touching the device it works on
+  // (the palm on a handle it lets go of) is part of handling it.
+  const btCollisionObject* palm = s.arm->collider(s.arm->palmBody());
   out.armPanelContact = false;
   out.contactDescription.clear();
   btDispatcher* dispatcher = s.dynamics.getDispatcher();
@@ -252,7 +254,7 @@ void PhysicsWorld::publish() {
     if (link != kTagArm && link != kTagJaw) continue;
     const bool structure = other == kTagPanel || other == kTagSocket;
     const bool device = other == kTagValve || other == kTagConnector;
-    if (!structure && !(device && link == kTagArm)) continue;
+    if (!structure && !(device && link == kTagArm && a != palm)) continue;
     for (int p = 0; p < manifold->getNumContacts(); ++p) {
       if (manifold->getContactPoint(p).getDistance() <= 0.0) {
         out.armPanelContact = true;

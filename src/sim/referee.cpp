@@ -27,7 +27,7 @@ void Referee::observe(const model::TrueState& truth) {
   if (!truth.fault.empty()) {
     violation_ = "physics fault: " + truth.fault + at;
   } else if (truth.armPanelContact) {
-    violation_ = "the arm touched the panel outside a grasp (" + truth.contactDescription + ")" + at;
+    violation_ = "the arm touched the panel or a device it was not handling (" + truth.contactDescription + ")" + at;
   } else {
     const double tolerance = world_->spec.referee.jointLimitTolerance;
     for (int i = 0; i < world_->arm.dof(); ++i) {

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -34,7 +35,8 @@ const std::vector<std::string> kValvePhases{"initialise",         "locate_object
 const std::vector<std::string> kHotstabPhasesAfterValve{"move_to_initial_posture", "locate_object", "plan_approach", "approach_path",
                                                         "reach_pre_manipulation",  "open_gripper",  "stop_object_service",
                                                         "reach_manipulation",      "close_gripper", "unplug",
-                                                        "plug",                    "release",       "back_to_pre_manipulation"};
+                                                        "relocate_socket",         "stop_object_service", "plug",
+                                                        "release",                 "back_to_pre_manipulation"};
 
 mission::Intervention run(std::shared_ptr<const model::World> world, const std::vector<model::Task>& tasks, std::uint64_t seed,
                           bool record = false) {
@@ -99,9 +101,9 @@ std::string worldSeedName(const ::testing::TestParamInfo<WorldSeed>& info) {
 
 // ---------------------------------------------------------------------------------------------
 // Both tasks, a few seeds: the tank, the panel misaligned, an obstacle, the docked base rocked by
-// a wrench and pushed by a harbour current. (On the docked base some seeds fail: the connector
-// arrives outside the socket's funnel or short of its seat as the base sways; tank_perturbed seed
-// 4 and harbour seeds 2 and 4 do. The currents study measures how often.)
+// a wrench and pushed by a harbour current. (On the docked base a seed can fail: harbour seed 2
+// does, the connector arriving outside the socket's funnel as the base sways. The currents study
+// measures how often.)
 
 class BothTasksIn : public ::testing::TestWithParam<WorldSeed> {};
 
@@ -131,16 +133,20 @@ TEST_P(BothTasksIn, BothTasksSucceedThroughEveryPhase) {
                                                  "hotstab pre_manipulation", "hotstab manipulation", "hotstab unplug", "hotstab plug",
                                                  "hotstab pre_manipulation"}));
   // With the visual kinematic controller the robot knows where its hand is to well within the
-  // waypoint tolerance, and its hand is on the object when it grasps.
+  // waypoint tolerance, and its hand is on the object when it grasps (the jaws span 3 cm; on a
+  // docked base the panel also moves between the object's sighting and the grasp).
   for (const auto& e : r.waypointErrors) EXPECT_LT(e.believedError, 0.02) << e.task << " " << e.waypoint;
-  EXPECT_LT(waypointError(r, "valve", "manipulation")->targetError, 0.015);
-  EXPECT_LT(waypointError(r, "hotstab", "manipulation")->targetError, 0.015);
+  const auto world = loadWorld(GetParam().world);
+  const double onObject = world->spec.vehicle.mode == model::BaseMode::Docked ? 0.025 : 0.015;
+  EXPECT_LT(waypointError(r, "valve", "manipulation")->targetError, onObject);
+  EXPECT_LT(waypointError(r, "hotstab", "manipulation")->targetError, onObject);
 }
 
 INSTANTIATE_TEST_SUITE_P(Intervention, BothTasksIn,
                          ::testing::Values(WorldSeed{"tank", 1}, WorldSeed{"tank", 2}, WorldSeed{"tank", 3}, WorldSeed{"tank_misaligned", 1},
                                            WorldSeed{"tank_misaligned", 2}, WorldSeed{"tank_obstacle", 1}, WorldSeed{"tank_perturbed", 1},
-                                           WorldSeed{"tank_perturbed", 2}, WorldSeed{"harbour", 1}),
+                                           WorldSeed{"tank_perturbed", 2}, WorldSeed{"tank_perturbed", 4}, WorldSeed{"harbour", 1},
+                                           WorldSeed{"harbour", 4}),
                          worldSeedName);
 
 // ---------------------------------------------------------------------------------------------
@@ -203,6 +209,18 @@ TEST(Intervention, WithEncoderOffsetsTheVisualControllerSucceedsAndWithoutItTheE
     EXPECT_LE(waypointError(with.result, "valve", waypoint)->believedError, waypointError(without.result, "valve", waypoint)->believedError)
         << waypoint;
   }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The paper's flow as published: the socket located once, before manipulation.
+
+TEST(Intervention, WithoutRelocationTheHotStabFollowsThePapersFlow) {
+  const mission::Intervention out = run(loadWorld("tank", {{"controller.relocate_socket", "false"}}), kBoth, 1);
+  const mission::TrialResult& r = out.result;
+  EXPECT_TRUE(r.success()) << describe(r);
+  std::vector<std::string> paper = kHotstabPhasesAfterValve;
+  paper.erase(std::find(paper.begin(), paper.end(), "relocate_socket"), std::find(paper.begin(), paper.end(), "plug"));
+  EXPECT_EQ(phaseNames(r, "hotstab"), paper);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -76,7 +76,7 @@ TEST(Referee, ContactsLimitsAndFaultsFailTheTask) {
   s.time = 12.5;
   const sim::Verdict v = r.endTask(model::Task::Valve, s);
   EXPECT_FALSE(v.success);
-  EXPECT_EQ(v.reason, "the arm touched the panel outside a grasp (part3–panel) at t = 12.50 s");
+  EXPECT_EQ(v.reason, "the arm touched the panel or a device it was not handling (part3–panel) at t = 12.50 s");
   r.beginTask(model::Task::Valve);
   s.armPanelContact = false;
   s.q[1] = w->arm.armJoint(1).upper + 0.05;
