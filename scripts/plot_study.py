@@ -52,6 +52,15 @@ def curves_of(summary, factor):
     return curves
 
 
+def label_factor_axis(ax, levels, ticks, label):
+    # The factor's levels as tick labels when they are not plain numbers (choices, degrees).
+    if ticks:
+        xs, _, _ = positions(levels)
+        ax.set_xticks(xs)
+        ax.set_xticklabels(ticks)
+    ax.set_xlabel(label)
+
+
 def plot_factor(folder, summary, key, factor, written):
     levels = factor["levels"]
     if not levels or factor.get("distribution") == "fixed":
@@ -68,11 +77,7 @@ def plot_factor(folder, summary, key, factor, written):
         high = [100 * picker(l)["wilson95"][1] for l in curve_levels]
         ax.plot(xs, rate, marker="o", label=name)
         ax.fill_between(xs, low, high, alpha=0.2)
-    if ticks:
-        xs, _, _ = positions(levels)
-        ax.set_xticks(xs)
-        ax.set_xticklabels(ticks)
-    ax.set_xlabel(key + unit)
+    label_factor_axis(ax, levels, ticks, key + unit)
     ax.set_ylabel("success (%), Wilson 95% band")
     ax.set_ylim(-5, 105)
     ax.grid(alpha=0.3)
@@ -106,11 +111,7 @@ def plot_factor(folder, summary, key, factor, written):
     if values:
         if max(values) / min(values) > 30:
             ax.set_yscale("log")
-        if ticks:
-            xs, _, _ = positions(levels)
-            ax.set_xticks(xs)
-            ax.set_xticklabels(ticks)
-        ax.set_xlabel(key + unit)
+        label_factor_axis(ax, levels, ticks, key + unit)
         ax.set_ylabel("end-effector error (mm): median, bar to p90")
         ax.grid(alpha=0.3, which="both")
         ax.legend(fontsize=8)
