@@ -52,6 +52,13 @@ def curves_of(summary, factor):
     return curves
 
 
+def save(fig, folder, name, written):
+    fig.tight_layout()
+    fig.savefig(os.path.join(folder, name), dpi=110)
+    plt.close(fig)
+    written.append(name)
+
+
 def label_factor_axis(ax, levels, ticks, label):
     # The factor's levels as tick labels when they are not plain numbers (choices, degrees).
     if ticks:
@@ -83,11 +90,7 @@ def plot_factor(folder, summary, key, factor, written):
     ax.grid(alpha=0.3)
     ax.legend()
     ax.set_title("%s: success against %s" % (summary["study"], key), fontsize=10)
-    name = "success_vs_%s.png" % key.replace(".", "_")
-    fig.tight_layout()
-    fig.savefig(os.path.join(folder, name), dpi=110)
-    plt.close(fig)
-    written.append(name)
+    save(fig, folder, "success_vs_%s.png" % key.replace(".", "_"), written)
 
     # End-effector errors: true minus believed (solid) and true minus target at the manipulation
     # waypoint (dashed), medians with a bar up to p90, per curve. Exact zeros (encoders without
@@ -116,11 +119,9 @@ def plot_factor(folder, summary, key, factor, written):
         ax.grid(alpha=0.3, which="both")
         ax.legend(fontsize=8)
         ax.set_title("%s: end-effector error against %s" % (summary["study"], key), fontsize=10)
-        name = "errors_vs_%s.png" % key.replace(".", "_")
-        fig.tight_layout()
-        fig.savefig(os.path.join(folder, name), dpi=110)
-        written.append(name)
-    plt.close(fig)
+        save(fig, folder, "errors_vs_%s.png" % key.replace(".", "_"), written)
+    else:
+        plt.close(fig)
 
 
 def main(folder):
@@ -141,10 +142,7 @@ def main(folder):
             ax.set_xlabel("%s: end-effector error, true − believed (mm)" % task)
             ax.set_ylabel("trials")
             ax.grid(alpha=0.3)
-        fig.tight_layout()
-        fig.savefig(os.path.join(folder, "errors_hist.png"), dpi=110)
-        plt.close(fig)
-        written.append("errors_hist.png")
+        save(fig, folder, "errors_hist.png", written)
 
     key = SPLIT
     if key in summary.get("factors", {}) and tasks:
@@ -159,10 +157,7 @@ def main(folder):
         ax.set_ylabel("end-effector error (mm)")
         ax.set_title("visual kinematic controller on against off")
         ax.grid(alpha=0.3)
-        fig.tight_layout()
-        fig.savefig(os.path.join(folder, "vkc_on_off.png"), dpi=110)
-        plt.close(fig)
-        written.append("vkc_on_off.png")
+        save(fig, folder, "vkc_on_off.png", written)
     print("plots: " + ", ".join(written))
 
 
