@@ -34,6 +34,13 @@ std::vector<model::Override> parseSets(const std::vector<std::string>& sets) {
   return overrides;
 }
 
+std::vector<model::Task> tasksOf(const std::string& task) {
+  std::vector<model::Task> tasks;
+  if (task != "hotstab") tasks.push_back(model::Task::Valve);
+  if (task != "valve") tasks.push_back(model::Task::HotStab);
+  return tasks;
+}
+
 CLI::Option* addSeedOption(CLI::App* command, std::uint64_t& seed, const std::string& description) {
   const CLI::Validator wholeNumber(
       [](std::string& text) -> std::string {

@@ -25,6 +25,9 @@ void addSetOption(CLI::App* command, std::vector<std::string>& sets);
 // Those options as overrides; one without '=' or without a key is an InputError.
 std::vector<model::Override> parseSets(const std::vector<std::string>& sets);
 
+// A --task value (valve, hotstab or both) as the tasks it runs, the valve first.
+std::vector<model::Task> tasksOf(const std::string& task);
+
 // `--seed N`: a whole number from 0 to 2^64 − 1, written in decimal. Anything else is bad input
 // (CLI11 on its own turns "-1" into 2^64 − 1, clamps numbers past the range and reads "" as 0).
 CLI::Option* addSeedOption(CLI::App* command, std::uint64_t& seed, const std::string& description);

@@ -11,12 +11,13 @@
 #include "mission/intervention.hpp"
 #include "sensing/camera_sensor.hpp"
 #include "sensing/kinematic_state.hpp"
+#include "sim/simulation.hpp"
 
 namespace panelsim::cli {
 
 void addRenderCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("render", "Render one camera frame of a world (image mode: markers, water, lamp, blur, noise) to a PNG,\n"
-                                           "with the arm at rest in a task's initial posture.");
+                                           "with the arm at rest in a task's initial posture, or with --at at that time of the intervention.");
   struct Options {
     std::string world, camera = "arm_camera", task = "valve", out;
     std::uint64_t seed = 1;
@@ -45,9 +46,6 @@ void addRenderCommand(CLI::App& app) {
       const model::Task task = o->task == "valve" ? model::Task::Valve : model::Task::HotStab;
       detections = sensor.observe(sensing::kinematicState(*world, world->initialArmPosture(task), world->initialJaw(task)));
     } else {
-      std::vector<model::Task> tasks;
-      if (o->task != "hotstab") tasks.push_back(model::Task::Valve);
-      if (o->task != "valve") tasks.push_back(model::Task::HotStab);
       mission::InterventionOptions options;
       options.timeLimit = o->at;
       options.atEnd = [&](const sim::Simulation& sim) {
@@ -56,7 +54,7 @@ void addRenderCommand(CLI::App& app) {
         std::snprintf(buffer, sizeof buffer, "t = %.2f s", sim.time());  // the trial may end before --at
         when = buffer;
       };
-      mission::runIntervention(world, tasks, o->seed, options);
+      mission::runIntervention(world, tasksOf(o->task), o->seed, options);
     }
     sensing::writePng(sensor.lastImage(), o->out);
     std::printf("%s: %dx%d from %s at %s, %zu marker(s) detected:", o->out.c_str(), sensor.lastImage().cols, sensor.lastImage().rows,

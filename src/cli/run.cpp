@@ -82,9 +82,7 @@ void addRunCommand(CLI::App& app) {
     if (!a->vision.empty()) overrides.emplace_back("vision.mode", a->vision);
     const auto file = worldPath(a->world);
     const auto world = model::loadWorld(file, dataDir(), overrides);
-    std::vector<model::Task> tasks;
-    if (a->task != "hotstab") tasks.push_back(model::Task::Valve);
-    if (a->task != "valve") tasks.push_back(model::Task::HotStab);
+    const std::vector<model::Task> tasks = tasksOf(a->task);
     std::filesystem::create_directories(a->out);
 
     mission::InterventionOptions options;

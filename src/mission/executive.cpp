@@ -167,11 +167,13 @@ bool Executive::reachWaypoint(const std::string& phase, const std::string& name,
   // A waypoint beyond the arm fails at once, rather than after the servo has pushed at the joint
   // limits until its timeout. (Within the tolerance of it is near enough: the servo stops there.
   // A push that ends on a stall aims past where it will stop, so its target may lie beyond.)
-  const model::IkResult ik =
-      world_.analyticIk ? model::solvePoseIk(world_.arm, core::poseFromRt(bMo_.linear(), target), robot_.joints(), &*world_.analyticIk)
-                        : model::solvePositionIkNumeric(world_.arm, target, wristHold_, robot_.joints());
-  if (!stallExit && !ik.solved() && ik.positionError > tolerance) {
-    return end(false, format("out of reach (believed): the arm's nearest point is %.1f cm from it", 100.0 * ik.positionError));
+  if (!stallExit) {
+    const model::IkResult ik =
+        world_.analyticIk ? model::solvePoseIk(world_.arm, core::poseFromRt(bMo_.linear(), target), robot_.joints(), &*world_.analyticIk)
+                          : model::solvePositionIkNumeric(world_.arm, target, wristHold_, robot_.joints());
+    if (!ik.solved() && ik.positionError > tolerance) {
+      return end(false, format("out of reach (believed): the arm's nearest point is %.1f cm from it", 100.0 * ik.positionError));
+    }
   }
   const double start = port_.time();
   double best = INFINITY, bestTime = start;
@@ -199,8 +201,7 @@ bool Executive::followPath(const std::string& phase, const std::vector<model::Jo
   const double start = port_.time();
   std::string why;
   for (std::size_t k = 1; k < path.size(); ++k) {
-    const double tolerance = kPathTolerance;
-    while ((path[k] - robot_.joints()).cwiseAbs().maxCoeff() > tolerance) {
+    while ((path[k] - robot_.joints()).cwiseAbs().maxCoeff() > kPathTolerance) {
       if (timedOut(start, 2.0 * world_.spec.controller.waypointTimeout, why)) {
         return end(false, "path point " + std::to_string(k) + " of " + std::to_string(path.size() - 1) + ": " + why);
       }

@@ -7,8 +7,11 @@
 #include <vector>
 
 #include "mission/trial_result.hpp"
-#include "sim/simulation.hpp"
 #include "sim/timeseries.hpp"
+
+namespace panelsim::sim {
+class Simulation;
+}
 
 namespace panelsim::mission {
 

@@ -5,7 +5,7 @@
 namespace panelsim::mission {
 namespace {
 
-// The gripper opening the jaws need for the object, and the time to average the object's pose.
+// s of frames over which the object's pose estimates are averaged.
 constexpr double kLocateSeconds = 1.0;
 // m: the plug push ends on a stall, not near the target: on a docked base the vehicle gives way
 // as the arm pushes, and stopping within the usual tolerance leaves the connector short of its seat.

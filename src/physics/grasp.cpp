@@ -50,7 +50,7 @@ void Grasp::update() {
   lastTarget_ = target;
   if (constraint_) {
     // The grip lasts while the jaws squeeze: commanded open, they let go.
-    if (arm_.jawTarget() > jaw + kOpening) release();
+    if (target > jaw + kOpening) release();
     return;
   }
   // Closing force: the gripper is commanded closed from where it is, and its motor presses.
@@ -65,7 +65,12 @@ void Grasp::update() {
   }
 }
 
-void Grasp::setGripperContacts(btCollisionObject& object, bool enabled) {
+btTransform Grasp::wMpalm() const {
+  const int palm = arm_.palmBody();
+  return palm < 0 ? arm_.multiBody()->getBaseWorldTransform() : arm_.multiBody()->getLink(palm).m_cachedWorldTransform;
+}
+
+void Grasp::setJawContacts(btCollisionObject& object, bool enabled) {
   btOverlappingPairCache* pairs = dynamics_.getBroadphase()->getOverlappingPairCache();
   for (const int body : {arm_.jawBody(0), arm_.jawBody(1)}) {
     btCollisionObject* part = arm_.collider(body);
@@ -80,22 +85,22 @@ void Grasp::setGripperContacts(btCollisionObject& object, bool enabled) {
 void Grasp::hold(const Object& object) {
   btMultiBody* mb = arm_.multiBody();
   const int palm = arm_.palmBody();
-  const btTransform wMpalm = palm < 0 ? mb->getBaseWorldTransform() : mb->getLink(palm).m_cachedWorldTransform;
+  const btTransform wMp = wMpalm();
   const btTransform wMobject = object.device->body().getCenterOfMassTransform();
   // The grip point: between the jaws.
   const btVector3 grip = 0.5 * (arm_.collider(arm_.jawBody(0))->getWorldTransform().getOrigin() +
                                 arm_.collider(arm_.jawBody(1))->getWorldTransform().getOrigin());
-  constraint_ = std::make_unique<btMultiBodyPoint2Point>(mb, palm, &object.device->body(), wMpalm.inverse() * grip,
+  constraint_ = std::make_unique<btMultiBodyPoint2Point>(mb, palm, &object.device->body(), wMp.inverse() * grip,
                                                          wMobject.inverse() * grip);
   constraint_->setMaxAppliedImpulse(physics_.graspMaxForce * dt_);
   dynamics_.addMultiBodyConstraint(constraint_.get());
-  palmRobject_ = wMpalm.getBasis().transpose() * wMobject.getBasis();
+  palmRobject_ = wMp.getBasis().transpose() * wMobject.getBasis();
   heldObject_ = &object;
   held_ = object.target;
   // The grip stands for the jaws' contacts with what they hold: jaws pressing a cylinder between
   // their converging faces would lever it in the grip without end. (The palm still collides with
   // it, so a held object never sinks into the hand.)
-  setGripperContacts(object.device->body(), false);
+  setJawContacts(object.device->body(), false);
   arm_.setJawStop(arm_.jaw());
 }
 
@@ -104,9 +109,8 @@ void Grasp::applyGripTorque() {
   btMultiBody* mb = arm_.multiBody();
   const int palm = arm_.palmBody();
   btRigidBody& body = heldObject_->device->body();
-  const btMatrix3x3 wRpalm = palm < 0 ? mb->getBaseWorldTransform().getBasis() : mb->getLink(palm).m_cachedWorldTransform.getBasis();
-  // The rotation (world frame) that takes the object from where the grip holds it to where it is;
-  // its rate of change, by difference over a step, is the relative angular velocity.
+  const btMatrix3x3 wRpalm = wMpalm().getBasis();
+  // The rotation (world frame) that takes the object from where the grip holds it to where it is.
   const Eigen::AngleAxisd error(toEigen(body.getCenterOfMassTransform().getBasis() * (wRpalm * palmRobject_).transpose()));
   core::Vec3 e = error.angle() * error.axis();
   // Past the grip's friction torque the object turns in the jaws and stays turned: the grip's
@@ -140,7 +144,7 @@ void Grasp::release() {
   if (!constraint_) return;
   dynamics_.removeMultiBodyConstraint(constraint_.get());
   constraint_.reset();
-  setGripperContacts(heldObject_->device->body(), true);
+  setJawContacts(heldObject_->device->body(), true);
   arm_.clearJawStop();
   heldObject_ = nullptr;
   held_ = model::GraspTarget::None;

@@ -1,16 +1,16 @@
 #pragma once
 // Grasping. When both jaws touch an object inside its grasp zone while the gripper is commanded
-// to close (its target lowered, and below the opening) and its motor presses closed (at least physics.grasp_min_torque), the object is held: a
-// ball constraint joins palm and object at the jaws' grip point (the midpoint of the two jaws'
-// centres of mass), bounded by physics.grasp_max_force, and a torsional spring-damper
-// (grasp_angular_stiffness, grasp_angular_damping, at most grasp_max_torque) holds the object's
-// orientation relative to the palm as it was at that moment; a load beyond that torque turns the
-// object in the jaws for good (the grip slips). So a held connector follows the
-// hand, and a socket can still steer it to its axis when the arm holds it a few degrees off. It is
-// released as soon as the gripper is commanded to open from where the jaws are: the grip lasts
-// only while they squeeze. While an object is held, the jaws do not collide with it (the grip stands
-// for those contacts) and stay at the opening they gripped at; the palm still does. Jaws that
-// close on nothing close fully.
+// to close (its target lowered, and below the opening) and its motor presses closed (at least
+// physics.grasp_min_torque), the object is held: a ball constraint joins palm and object at the
+// jaws' grip point (the midpoint of the two jaws' centres of mass), bounded by
+// physics.grasp_max_force, and a torsional spring-damper (grasp_angular_stiffness,
+// grasp_angular_damping, at most grasp_max_torque) holds the object's orientation relative to the
+// palm as it was at that moment; a load beyond that torque turns the object in the jaws for good
+// (the grip slips). So a held connector follows the hand, and a socket can still steer it to its
+// axis when the arm holds it a few degrees off. It is released as soon as the gripper is
+// commanded to open from where the jaws are: the grip lasts only while they squeeze. While an
+// object is held, the jaws do not collide with it (the grip stands for those contacts) and stay
+// at the opening they gripped at; the palm still does. Jaws that close on nothing close fully.
 #include <memory>
 #include <vector>
 
@@ -46,7 +46,8 @@ class Grasp {
   bool jawTouches(const btCollisionObject* jaw, const Object& object) const;
   void hold(const Object& object);
   // Contacts between the jaws and an object, off while it is held.
-  void setGripperContacts(btCollisionObject& object, bool enabled);
+  void setJawContacts(btCollisionObject& object, bool enabled);
+  btTransform wMpalm() const;  // the palm body's frame, world
   void release();
 
   VehicleArm& arm_;

@@ -76,7 +76,7 @@ struct PhysicsWorld::Scene {
     // Names and tags of every collision object, for ray exclusions and contact reports.
     const model::ArmModel& model = world.arm;
     const auto tagArmBody = [&](int body, int tag, const std::string& name) {
-      auto* object = const_cast<btCollisionObject*>(arm->collider(body));
+      btCollisionObject* object = arm->collider(body);
       if (!object) return;
       object->setUserIndex(tag);
       names[object] = name;
