@@ -4,6 +4,7 @@
 // --at T the intervention runs to simulated time T and the frame is of the world then, the arm
 // and devices occluding the markers.
 #include <cstdio>
+#include <cstdlib>
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
@@ -31,7 +32,13 @@ void addRenderCommand(CLI::App& app) {
       ->check(CLI::IsMember({"valve", "hotstab", "both"}))
       ->capture_default_str();
   cmd->add_option("--at", o->at, "Run the intervention (seed --seed) to this simulated time, s, and render the world then")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            char* end = nullptr;
+            const double t = std::strtod(text.c_str(), &end);
+            return end != text.c_str() && *end == '\0' && t >= 0.0 ? "" : "must be a simulated time >= 0 s, got '" + text + "'";
+          },
+          "SECONDS", "time"));
   addSeedOption(cmd, o->seed, "Seed of the image noise")->capture_default_str();
   cmd->add_option("--out", o->out, "PNG file to write")->required();
   addSetOption(cmd, o->sets);

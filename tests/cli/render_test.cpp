@@ -53,6 +53,9 @@ TEST(Render, AtATimeRendersTheSimulatedWorldThen) {
   EXPECT_TRUE(std::filesystem::exists(out));
   const RunResult still = runPanelsim("render --task both --out " + out.string());
   EXPECT_EQ(still.status, 2) << still.output;
+  const RunResult negative = runPanelsim("render --at -2 --out " + out.string());
+  EXPECT_EQ(negative.status, 2) << negative.output;
+  EXPECT_NE(negative.output.find("--at: must be a simulated time >= 0 s, got '-2'"), std::string::npos) << negative.output;
 }
 
 TEST(Render, AnUnknownCameraIsBadInput) {
