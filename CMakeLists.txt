@@ -51,10 +51,11 @@ target_include_directories(panelsim_planning SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
 panelsim_layer(sim      LAYERS physics sensing)
 panelsim_layer(mission  LAYERS control planning sim)
 panelsim_layer(study    LAYERS mission LIBS nlohmann_json::nlohmann_json)
+panelsim_layer(replay   LAYERS sim LIBS nlohmann_json::nlohmann_json)
 
 file(GLOB PANELSIM_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(panelsim ${PANELSIM_CLI_SOURCES})
-target_link_libraries(panelsim PRIVATE panelsim_study nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(panelsim PRIVATE panelsim_study panelsim_replay nlohmann_json::nlohmann_json CLI11::CLI11)
 panelsim_warnings(panelsim)
 # The binary finds worlds/, meshes/ and planners/ relative to this folder when it is not told.
 target_compile_definitions(panelsim PRIVATE PANELSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -32,6 +32,30 @@ target_compile_definitions(test_vision_loop PRIVATE PANELSIM_SOURCE_DIR="${PROJE
 panelsim_warnings(test_vision_loop)
 gtest_discover_tests(test_vision_loop DISCOVERY_TIMEOUT 60)
 
+# The replay layer. Its page test opens the replay.html of real runs (made by the fixtures below)
+# in Debian's headless Chromium, driven by playwright-core (web/node_modules, scripts/setup.sh).
+file(GLOB replay_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/replay/*_test.cpp)
+add_executable(test_replay ${replay_sources})
+target_link_libraries(test_replay PRIVATE panelsim_replay GTest::gtest GTest::gtest_main)
+target_include_directories(test_replay PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+set(PANELSIM_REPLAY_RUNS ${CMAKE_CURRENT_BINARY_DIR}/replay_runs)
+target_compile_definitions(test_replay PRIVATE PANELSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PANELSIM_REPLAY_RUNS="${PANELSIM_REPLAY_RUNS}")
+add_dependencies(test_replay panelsim)
+panelsim_warnings(test_replay)
+gtest_discover_tests(test_replay DISCOVERY_TIMEOUT 60 PROPERTIES FIXTURES_REQUIRED replay_runs)
+# The runs whose pages it opens: both tasks; the valve with the belief equal to the encoders
+# (--no-vkc), right and 5° off on every joint (that one fails its task: only its page counts).
+foreach(run "both|--task both"
+            "calibrated|--task valve --no-vkc"
+            "miscalibrated|--task valve --no-vkc --set arm.encoders.offset=5deg --time-limit 12")
+  string(REPLACE "|" ";" parts "${run}")
+  list(GET parts 0 name)
+  list(GET parts 1 options)
+  add_test(NAME replay_run_${name}
+           COMMAND sh -c "rm -rf '${PANELSIM_REPLAY_RUNS}/${name}'; '$<TARGET_FILE:panelsim>' run ${options} --out '${PANELSIM_REPLAY_RUNS}/${name}' >/dev/null; test -s '${PANELSIM_REPLAY_RUNS}/${name}/replay.html'")
+  set_tests_properties(replay_run_${name} PROPERTIES FIXTURES_SETUP replay_runs)
+endforeach()
+
 # The CLI is tested on the built binary.
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
 add_executable(test_cli ${cli_sources})

@@ -1,6 +1,6 @@
 # Checks the layer rules of ../shared/DESIGN.md on the #include lines of src/: each layer includes
 # only the project layers and third-party headers it may use. Run by CTest as `layer_rules`.
-set(layers core model physics sensing control planning sim mission study cli)
+set(layers core model physics sensing control planning sim mission study replay cli)
 # Project layers each layer may include (itself included).
 set(allow_core core)
 set(allow_model core model)
@@ -11,6 +11,7 @@ set(allow_planning core model planning)
 set(allow_sim core model physics sensing sim)
 set(allow_mission core model control planning sim mission)
 set(allow_study core model control planning sim mission study)
+set(allow_replay core model sensing sim replay)
 set(allow_cli ${layers})
 # Third-party headers, by include prefix, and the only layers that may include them.
 set(owners "btBullet|Bullet|BulletDynamics|BulletCollision|LinearMath=physics"

@@ -14,6 +14,7 @@ void addMergeCommand(CLI::App& app);
 void addRunCommand(CLI::App& app);
 void addStudyCommand(CLI::App& app);
 void addReportCommand(CLI::App& app);
+void addReplayCommand(CLI::App& app);
 void addRenderCommand(CLI::App& app);
 void addPlanCommand(CLI::App& app);
 void addCheckCommand(CLI::App& app);

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   panelsim::cli::addStudyCommand(app);
   panelsim::cli::addMergeCommand(app);
   panelsim::cli::addReportCommand(app);
+  panelsim::cli::addReplayCommand(app);
   panelsim::cli::addRenderCommand(app);
   panelsim::cli::addPlanCommand(app);
   panelsim::cli::addCheckCommand(app);

@@ -1,13 +1,14 @@
-// panelsim run [WORLD]: one intervention, reported phase by phase, with its logs and plots.
+// panelsim run [WORLD]: one intervention, reported phase by phase, with its logs, plots and replay;
+// or, with --from STUDY_DIR --trial N, a trial of a study run again exactly as the study ran it.
+#include <algorithm>
 #include <cstdio>
-#include <cstdlib>
-#include <fstream>
-#include <nlohmann/json.hpp>
+#include <filesystem>
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
-#include "mission/intervention.hpp"
-#include "model/world.hpp"
+#include "cli/study_trial.hpp"
+#include "cli/trial_run.hpp"
+#include "core/error.hpp"
 
 namespace panelsim::cli {
 namespace {
@@ -22,27 +23,10 @@ struct RunArgs {
   std::string out = "panelsim-run";
   double timeLimit = 600.0;
   std::vector<std::string> sets;
+  bool noReplay = false;
+  std::string from;
+  std::uint64_t trial = 0;
 };
-
-nlohmann::json toJson(const mission::TrialResult& r, const RunArgs& a, const std::string& world) {
-  nlohmann::json j;
-  j["world"] = world;
-  j["seed"] = r.seed;
-  j["success"] = r.success();
-  j["simulated_time_s"] = r.simulatedTime;
-  j["visual_kinematic_controller"] = !a.noVkc;
-  for (const auto& t : r.tasks) {
-    j["tasks"].push_back({{"task", t.task}, {"success", t.success}, {"failed_phase", t.failedPhase}, {"reason", t.reason}, {"duration_s", t.duration}});
-  }
-  for (const auto& p : r.phases) {
-    j["phases"].push_back({{"task", p.task}, {"phase", p.name}, {"start_s", p.start}, {"end_s", p.end}, {"ok", p.ok}, {"reason", p.reason}});
-  }
-  for (const auto& e : r.waypointErrors) {
-    j["waypoint_errors"].push_back(
-        {{"task", e.task}, {"waypoint", e.waypoint}, {"believed_error_m", e.believedError}, {"target_error_m", e.targetError}});
-  }
-  return j;
-}
 
 void printReport(const mission::TrialResult& r) {
   std::printf("%-8s %-26s %8s %8s  %s\n", "task", "phase", "start s", "end s", "outcome");
@@ -57,50 +41,85 @@ void printReport(const mission::TrialResult& r) {
   }
 }
 
+void printWritten(const std::string& out, const std::vector<std::string>& written) {
+  std::printf("\nwrote %s/", out.c_str());
+  for (std::size_t i = 0; i < written.size(); ++i) std::printf("%s%s", i ? ", " : "", written[i].c_str());
+  std::printf("\n");
+}
+
+// run --from: the study's trial, its outputs, and the check that it came out as the study's row.
+void runStudyTrial(const RunArgs& a) {
+  const StudyTrial t = loadStudyTrial(a.from, a.trial);
+  std::fprintf(stderr, "panelsim run: trial %llu of %s (%s, seed %llu)\n", static_cast<unsigned long long>(t.index), t.dir.c_str(),
+               t.spec.file.c_str(), static_cast<unsigned long long>(t.setup.seed));
+  std::filesystem::create_directories(a.out);
+  TrialRun run;
+  try {
+    run = runTrial(t.setup, true);
+  } catch (const std::exception& e) {
+    // The study recorded a trial that threw as a row with status error: so is this one. A trial
+    // the study ran to its end that throws here fails with its own message.
+    const auto status = std::find(t.header.begin(), t.header.end(), "status") - t.header.begin();
+    if (t.row[static_cast<std::size_t>(status)] != "error") throw;
+    checkReproduced(t, studyEntry(t, nullptr, e.what(), 0.0));
+    std::printf("trial %llu reproduced: error: %s\n", static_cast<unsigned long long>(t.index), e.what());
+    throw ExitStatus{1};
+  }
+  run.trial["study"] = studyEntry(t, &run.intervention.result, "", run.wallTime);
+  printReport(run.intervention.result);
+  printWritten(a.out, writeRunFolder(a.out, run, {true, !a.noReplay}));
+  checkReproduced(t, run.trial["study"]);
+  std::printf("trial %llu reproduced: its row matches %s/trials.csv field for field (wall time aside)\n", static_cast<unsigned long long>(t.index),
+              t.dir.c_str());
+  if (!run.intervention.result.success()) throw ExitStatus{1};
+}
+
 }  // namespace
 
 void addRunCommand(CLI::App& app) {
   auto a = std::make_shared<RunArgs>();
   auto* cmd = app.add_subcommand("run", "Run the intervention: the arm opens and closes the valve and/or unplugs and plugs the\n"
                                         "hot-stab, as the seed paper's flow chart does, and the referee judges it from the truth.\n"
-                                        "Prints the phases, writes DIR/trial.json, DIR/timeseries.csv and the plots\n"
-                                        "DIR/joints_valve.png and DIR/joints_hotstab.png. Exit 0 on success, 1 when a task fails.");
-  cmd->add_option("world", a->world, "World file (YAML); default: worlds/tank.yaml");
-  cmd->add_option("--task", a->task, "valve, hotstab or both (valve first)")->check(CLI::IsMember({"valve", "hotstab", "both"}));
-  addSeedOption(cmd, a->seed, "Trial seed: every noise source derives its stream from it");
-  cmd->add_flag("--no-vkc", a->noVkc, "Switch the visual kinematic controller off: the joints are the encoders' readings");
-  cmd->add_option("--approach", a->approach, "planned (OMPL path on the estimated scene) or direct (Cartesian servo); default: the world's")
-      ->check(CLI::IsMember({"planned", "direct"}));
-  cmd->add_option("--vision", a->vision, "image, corners or ideal; default: the world's vision.mode")->check(CLI::IsMember({"image", "corners", "ideal"}));
-  cmd->add_option("--time-limit", a->timeLimit, "Simulated seconds before the trial is stopped")->check(CLI::PositiveNumber);
+                                        "Prints the phases, writes DIR/trial.json, DIR/timeseries.csv, the plots\n"
+                                        "DIR/joints_valve.png and DIR/joints_hotstab.png, and the 3D replay DIR/replay.html.\n"
+                                        "With --from STUDY_DIR --trial N: trial N of that study, exactly as the study ran it.\n"
+                                        "Exit 0 on success, 1 when a task fails.");
+  auto* world = cmd->add_option("world", a->world, "World file (YAML); default: worlds/tank.yaml");
+  auto* task = cmd->add_option("--task", a->task, "valve, hotstab or both (valve first)")->check(CLI::IsMember({"valve", "hotstab", "both"}));
+  auto* seed = addSeedOption(cmd, a->seed, "Trial seed: every noise source derives its stream from it");
+  auto* noVkc = cmd->add_flag("--no-vkc", a->noVkc, "Switch the visual kinematic controller off: the joints are the encoders' readings");
+  auto* approach = cmd->add_option("--approach", a->approach, "planned (OMPL path on the estimated scene) or direct (Cartesian servo); default: the world's")
+                       ->check(CLI::IsMember({"planned", "direct"}));
+  auto* vision = cmd->add_option("--vision", a->vision, "image, corners or ideal; default: the world's vision.mode")->check(CLI::IsMember({"image", "corners", "ideal"}));
+  auto* limit = cmd->add_option("--time-limit", a->timeLimit, "Simulated seconds before the trial is stopped")->check(CLI::PositiveNumber);
   cmd->add_option("--out", a->out, "Output folder (default: panelsim-run)");
   addSetOption(cmd, a->sets);
+  cmd->add_flag("--no-replay", a->noReplay, "Do not write DIR/replay.html");
+  auto* from = cmd->add_option("--from", a->from, "A study's output folder: run one of its trials as the study ran it (with --trial)")
+                   ->check(CLI::ExistingDirectory);
+  auto* trial = cmd->add_option("--trial", a->trial, "The index of the study's trial to run (with --from)")->check(CLI::NonNegativeNumber);
+  from->needs(trial);
+  trial->needs(from);
+  // The study decides all of these for its trial.
+  for (CLI::Option* o : {world, task, seed, noVkc, approach, vision, limit}) from->excludes(o);
+  from->excludes("--set");
   cmd->callback([a] {
-    std::vector<model::Override> overrides = parseSets(a->sets);
-    if (a->noVkc) overrides.emplace_back("controller.visual_kinematic_controller", "false");
-    if (!a->approach.empty()) overrides.emplace_back("controller.approach", a->approach);
-    if (!a->vision.empty()) overrides.emplace_back("vision.mode", a->vision);
-    const auto file = worldPath(a->world);
-    const auto world = model::loadWorld(file, dataDir(), overrides);
-    const std::vector<model::Task> tasks = tasksOf(a->task);
+    if (!a->from.empty()) return runStudyTrial(*a);
+    TrialSetup setup;
+    setup.overrides = parseSets(a->sets);
+    if (a->noVkc) setup.overrides.emplace_back("controller.visual_kinematic_controller", "false");
+    if (!a->approach.empty()) setup.overrides.emplace_back("controller.approach", a->approach);
+    if (!a->vision.empty()) setup.overrides.emplace_back("vision.mode", a->vision);
+    setup.world = worldPath(a->world);
+    setup.tasks = tasksOf(a->task);
+    setup.seed = a->seed;
+    setup.timeLimit = a->timeLimit;
+    std::fprintf(stderr, "panelsim run: %s, %s, seed %llu\n", setup.world.c_str(), a->task.c_str(), static_cast<unsigned long long>(a->seed));
     std::filesystem::create_directories(a->out);
-
-    mission::InterventionOptions options;
-    options.timeLimit = a->timeLimit;
-    options.record = true;
-    options.onPhase = [](const mission::PhaseRecord& p) {
-      std::fprintf(stderr, "[%7.2f s] %-8s %-26s %s%s\n", p.end, p.task.c_str(), p.name.c_str(), p.ok ? "ok" : "FAILED: ", p.reason.c_str());
-    };
-    std::fprintf(stderr, "panelsim run: %s, %s, seed %llu\n", file.c_str(), a->task.c_str(), static_cast<unsigned long long>(a->seed));
-    const mission::Intervention run = mission::runIntervention(world, tasks, a->seed, options);
-    printReport(run.result);
-    const std::filesystem::path out(a->out);
-    std::ofstream(out / "trial.json") << toJson(run.result, *a, file.string()).dump(2) << "\n";
-    sim::writeTimeseries(out / "timeseries.csv", world->arm, run.timeseries);
-    const std::string plot = "/usr/bin/python3 '" + (dataDir() / "scripts" / "plot_run.py").string() + "' '" + out.string() + "' >/dev/null";
-    if (std::system(plot.c_str()) != 0) std::fprintf(stderr, "panelsim: warning: no plots (is python3-matplotlib installed?)\n");
-    std::printf("\nwrote %s/trial.json, timeseries.csv, joints_*.png\n", out.c_str());
-    if (!run.result.success()) throw ExitStatus{1};
+    const TrialRun run = runTrial(setup, true);
+    printReport(run.intervention.result);
+    printWritten(a->out, writeRunFolder(a->out, run, {true, !a->noReplay}));
+    if (!run.intervention.result.success()) throw ExitStatus{1};
   });
 }
 

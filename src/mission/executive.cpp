@@ -43,6 +43,7 @@ Executive::Executive(sim::RobotPort& port, RobotController& robot, const model::
 void Executive::beginTask(model::Task task) {
   task_ = task;
   taskStart_ = phases_.size();
+  located_ = false;
   wristHold_ = robot_.joints()[world_.arm.dof() - 1];
 }
 
@@ -61,8 +62,9 @@ bool Executive::begin(const std::string& phase) {
 
 bool Executive::end(bool ok, const std::string& reason) {
   PhaseRecord& p = phases_.back();
-  if (!phaseReported_) port_.report({taskName(), phase_, robot_.joints(), lastCommands_});
+  if (!phaseReported_) port_.report(telemetry(lastCommands_));
   phaseReported_ = true;
+  target_.reset();
   p.end = port_.time();
   p.ok = ok;
   p.reason = reason;
@@ -102,11 +104,17 @@ void Executive::tick(const model::JointVector& qdot) {
   c.jointVelocity = qdot;
   c.gripper = gripper_;
   port_.command(c);
-  port_.report({taskName(), phase_, robot_.joints(), c});
+  port_.report(telemetry(c));
   lastCommands_ = c;
   phaseReported_ = true;
   port_.tick();
   robot_.update(port_.measurements());
+}
+
+sim::Telemetry Executive::telemetry(const model::Commands& commands) const {
+  sim::Telemetry t{taskName(), phase_, robot_.joints(), commands, robot_.jaw(), std::nullopt, target_};
+  if (located_) t.bMo = bMo_;
+  return t;
 }
 
 core::Vec3 Executive::waypoint(const std::string& name) const {
@@ -151,6 +159,7 @@ bool Executive::locateObject(const std::string& phase, double seconds) {
     ++n;
   }
   bMo_ = core::poseFromRt(Eigen::Quaterniond(quaternions.normalized()).toRotationMatrix(), sum / n);
+  located_ = true;
   return end(true);
 }
 
@@ -164,6 +173,7 @@ void Executive::stopObjectService() {
 bool Executive::reachWaypoint(const std::string& phase, const std::string& name, double tolerance, bool stallExit) {
   begin(phase);
   const core::Vec3 target = waypoint(name);
+  target_ = target;
   // A waypoint beyond the arm fails at once, rather than after the servo has pushed at the joint
   // limits until its timeout. (Within the tolerance of it is near enough: the servo stops there.
   // A push that ends on a stall aims past where it will stop, so its target may lie beyond.)

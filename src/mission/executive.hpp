@@ -60,6 +60,8 @@ class Executive {
  private:
   // Ticks once with the given joint velocities and gripper command.
   void tick(const model::JointVector& qdot);
+  // The robot's log for this tick, with the commands in force.
+  sim::Telemetry telemetry(const model::Commands& commands) const;
   bool begin(const std::string& phase);
   bool end(bool ok, const std::string& reason = "");
   bool timedOut(double start, double timeout, std::string& reason) const;
@@ -75,6 +77,8 @@ class Executive {
   double gripper_ = 0.0;   // the gripper command held between steps
   double wristHold_ = 0.0; // the wrist angle the Cartesian servo holds
   core::Pose bMo_ = core::Pose::Identity();
+  bool located_ = false;                 // bMo_ holds this task's located object
+  std::optional<core::Vec3> target_;     // the waypoint being servoed to
   model::Commands lastCommands_;  // the commands of the last tick, still in force
   bool phaseReported_ = false;    // the current phase has a telemetry row
   std::vector<PhaseRecord> phases_;

@@ -46,6 +46,7 @@ Intervention runIntervention(std::shared_ptr<const model::World> world, const st
   }
   out.result.phases = executive.phases();
   out.result.waypointErrors = sim.referee().waypointErrors();
+  out.result.contacts = sim.referee().contacts();
   out.result.simulatedTime = sim.time();
   if (options.record) out.timeseries = sim.timeseries();
   if (options.atEnd) options.atEnd(sim);

@@ -35,6 +35,7 @@ struct TrialResult {
   std::vector<TaskOutcome> tasks;
   std::vector<PhaseRecord> phases;
   std::vector<WaypointError> waypointErrors;
+  std::vector<sim::Contact> contacts;  // the arm contacts the referee saw begin
   double simulatedTime = 0.0;  // s
   bool success() const {
     for (const auto& t : tasks)

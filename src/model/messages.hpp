@@ -38,6 +38,7 @@ struct TrueState {
   GraspTarget grasp = GraspTarget::None;
   bool armPanelContact = false;                      // an arm link on the panel or socket, or a link other than the gripper's on a device
   std::string contactDescription;                    // e.g. "part3–panel", when armPanelContact
+  core::Vec3 contactPoint = core::Vec3::Zero();      // where they touch (world), when armPanelContact
   std::string fault;                                 // numerical failure (a NaN, divergence); empty when sound
 };
 

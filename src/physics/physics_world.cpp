@@ -259,6 +259,7 @@ void PhysicsWorld::publish() {
       if (manifold->getContactPoint(p).getDistance() <= 0.0) {
         out.armPanelContact = true;
         out.contactDescription = s.names[a] + "–" + s.names[b];
+        out.contactPoint = toEigen(manifold->getContactPoint(p).getPositionWorldOnA());
         break;
       }
     }

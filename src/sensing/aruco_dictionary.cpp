@@ -1,5 +1,7 @@
 #include "sensing/aruco_dictionary.hpp"
 
+#include <opencv2/aruco.hpp>
+
 #include <stdexcept>
 
 #include "core/error.hpp"
@@ -13,6 +15,17 @@ cv::Ptr<cv::aruco::Dictionary> arucoDictionary(const std::string& name) {
   for (const auto& [n, d] : names)
     if (name == n) return cv::aruco::getPredefinedDictionary(d);
   throw std::invalid_argument("unknown ArUco dictionary " + name);  // the world loader rejects it first
+}
+
+MarkerModules markerModules(const model::MarkerSpec& marker) {
+  const cv::Ptr<cv::aruco::Dictionary> dictionary = arucoDictionary(marker.dictionary);
+  MarkerModules out;
+  out.side = dictionary->markerSize + 2;
+  cv::Mat code;
+  cv::aruco::drawMarker(dictionary, marker.id, out.side, code, 1);  // one pixel per module
+  for (int r = 0; r < out.side; ++r)
+    for (int c = 0; c < out.side; ++c) out.white.push_back(code.at<std::uint8_t>(r, c) > 127 ? 1 : 0);
+  return out;
 }
 
 void checkMarkerIds(const model::World& world) {

@@ -21,6 +21,9 @@ void Referee::beginTask(model::Task) {
 void Referee::observe(const model::TrueState& truth) {
   maxValveAngle_ = std::max(maxValveAngle_, truth.valveAngle);
   connectorWasOut_ = connectorWasOut_ || truth.connectorDepth <= 0.0;
+  const std::string touching = truth.armPanelContact ? truth.contactDescription : "";
+  if (!touching.empty() && touching != touching_) contacts_.push_back({truth.time, touching, truth.contactPoint});
+  touching_ = touching;
   if (!violation_.empty()) return;
   char at[32];
   std::snprintf(at, sizeof at, " at t = %.2f s", truth.time);

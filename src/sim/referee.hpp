@@ -21,6 +21,14 @@ struct WaypointError {
   double targetError = 0.0;    // |true end-effector − true target|
 };
 
+// An arm contact the referee saw start (a link on the panel, the socket or a device it was not
+// handling): when, which pair, and where (world).
+struct Contact {
+  double time = 0.0;
+  std::string pair;  // "part3–panel"
+  core::Vec3 wPoint = core::Vec3::Zero();
+};
+
 struct Verdict {
   bool success = false;
   std::string reason;  // why not, when not
@@ -38,6 +46,8 @@ class Referee {
   Verdict endTask(model::Task task, const model::TrueState& truth);
 
   const std::vector<WaypointError>& waypointErrors() const { return errors_; }
+  // Every contact that began, over the whole trial (a contact held over ticks counts once).
+  const std::vector<Contact>& contacts() const { return contacts_; }
 
  private:
   std::shared_ptr<const model::World> world_;
@@ -45,6 +55,8 @@ class Referee {
   bool connectorWasOut_ = false;
   std::string violation_;  // the first contact, limit or fault seen in this task
   std::vector<WaypointError> errors_;
+  std::vector<Contact> contacts_;
+  std::string touching_;  // the pair in contact at the last tick, "" when none
 };
 
 // The true end-effector position in the true arm base frame.

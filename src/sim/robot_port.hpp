@@ -3,6 +3,7 @@
 // out, one control tick at a time; the robot's own log (its phase and its belief) goes out too,
 // so the sim can record it beside the truth. Nothing here exposes the truth (../shared/DESIGN.md:
 // the robot never reads it).
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -22,6 +23,9 @@ struct Telemetry {
   std::string phase;              // the step of the procedure
   model::JointVector estimatedJoints;  // the robot's belief of its arm joints (rad)
   model::Commands commands;       // what it commanded this tick
+  double estimatedJaw = 0.0;      // the jaw opening it reads (rad)
+  std::optional<core::Pose> bMo;  // where it believes the task's object is (base frame), once located
+  std::optional<core::Vec3> target;  // the waypoint it is servoing to (base frame), while it does
 };
 
 class RobotPort {

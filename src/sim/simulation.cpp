@@ -80,6 +80,9 @@ void Simulation::report(const Telemetry& telemetry) {
     row.eeError = (trueEndEffector(*world_, truth) - model::tipPose(world_->arm, telemetry.estimatedJoints).translation()).norm();
   }
   row.baseDisplacement = truth.baseDisplacement;
+  row.wMa = truth.wMa;
+  row.wMh = truth.wMh;
+  row.waterVelocity = truth.currentVelocity;
   row.valveAngle = truth.valveAngle;
   row.connectorDepth = truth.connectorDepth;
   row.grasp = truth.grasp;

@@ -1,7 +1,7 @@
 #pragma once
 // The per-tick record of a trial for `panelsim run`: the truth beside the robot's belief and
-// commands, written as timeseries.csv. A phase that took no tick has one row at its instant, so a
-// time may repeat (rows are in the order they happened).
+// commands, written as timeseries.csv (and read back by `panelsim replay`). A phase that took no
+// tick has one row at its instant, so a time may repeat (rows are in the order they happened).
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -14,7 +14,7 @@ namespace panelsim::sim {
 
 struct TimeseriesRow {
   double time = 0.0;
-  Telemetry robot;               // task, phase, estimated joints, commands
+  Telemetry robot;               // task, phase, estimated joints and jaw, commands, believed object and target
   model::JointVector trueJoints;
   double trueJaw = 0.0;
   double wristCurrent = 0.0;     // A, as measured
@@ -25,11 +25,21 @@ struct TimeseriesRow {
   int detections = 0;            // markers detected in this tick's frame (0 without one, or when
                                  // an earlier row at the same time counted them)
   model::GraspTarget grasp = model::GraspTarget::None;
+  core::Pose wMa = core::Pose::Identity();  // the vehicle
+  core::Pose wMh = core::Pose::Identity();  // the hot-stab connector (its object frame)
+  core::Vec3 waterVelocity = core::Vec3::Zero();  // m/s, world, at the vehicle
 };
 
 // Columns: time, task, phase, true_<joint>, est_<joint>, cmd_<joint> (rad/s), true_jaw,
 // gripper_cmd, wrist_current_A, ee_error_m, base_dx_m, base_dy_m, base_dz_m, valve_angle_rad,
-// connector_depth_m, detections, grasp (none, valve, hotstab). Joint names are the URDF's.
+// connector_depth_m, detections, grasp (none, valve, hotstab), est_jaw, then poses as x y z (m)
+// and a unit quaternion qx qy qz qw: vehicle_* (wMa), connector_* (wMh), water_vx/vy/vz_mps, the
+// robot's believed object believed_object_* (bMo, empty until located) and its waypoint target
+// target_x/y/z_m (base frame, empty when not servoing). Joint names are the URDF's.
 void writeTimeseries(const std::filesystem::path& file, const model::ArmModel& arm, const std::vector<TimeseriesRow>& rows);
+
+// Reads a file writeTimeseries wrote for this arm. A missing file, a missing column or a value
+// that is not a number is an InputError located at the file and line (and naming the column).
+std::vector<TimeseriesRow> readTimeseries(const std::filesystem::path& file, const model::ArmModel& arm);
 
 }  // namespace panelsim::sim

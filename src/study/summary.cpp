@@ -255,25 +255,39 @@ SummaryFiles writeSummary(const std::filesystem::path& dir) {
 
   // Failures ranked: by task, phase and reason (errors and crashes by their message), reasons
   // that differ only in their numbers counted as one.
-  std::map<std::tuple<std::string, std::string, std::string>, std::vector<std::string>> failures;
+  // Each class keeps its trials' indices, in the file's (index) order: its first is the example
+  // whose replay the summary names.
+  struct Failures {
+    std::vector<std::string> reasons;
+    std::vector<std::uint64_t> trials;
+  };
+  std::map<std::tuple<std::string, std::string, std::string>, Failures> failures;
+  const int indexColumn = t.column("index");
   for (const Row& row : t.rows) {
     const std::string& st = row[trials.status];
+    const std::uint64_t index = std::stoull(row[indexColumn]);
     if (st == "error" || st == "crashed") {
       const std::string& e = row[t.column("error")];
-      failures[{"-", st, reasonPattern(e)}].push_back(e);
+      Failures& f = failures[{"-", st, reasonPattern(e)}];
+      f.reasons.push_back(e);
+      f.trials.push_back(index);
       continue;
     }
     for (const std::string& task : trials.tasks)
       if (trials.at(row, task, "success") == "0") {
         const std::string& why = trials.at(row, task, "reason");
-        failures[{task, trials.at(row, task, "failed_phase"), reasonPattern(why)}].push_back(why);
+        Failures& f = failures[{task, trials.at(row, task, "failed_phase"), reasonPattern(why)}];
+        f.reasons.push_back(why);
+        f.trials.push_back(index);
       }
   }
-  std::vector<std::pair<std::tuple<std::string, std::string, std::string>, std::vector<std::string>>> ranked(failures.begin(), failures.end());
-  std::stable_sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.second.size() > b.second.size(); });
+  std::vector<std::pair<std::tuple<std::string, std::string, std::string>, Failures>> ranked(failures.begin(), failures.end());
+  std::stable_sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.second.trials.size() > b.second.trials.size(); });
   s["failures"] = json::array();
-  for (const auto& [what, reasons] : ranked)
-    s["failures"].push_back({{"task", std::get<0>(what)}, {"phase", std::get<1>(what)}, {"reason", joinReasons(reasons)}, {"count", reasons.size()}});
+  for (const auto& [what, f] : ranked) {
+    s["failures"].push_back({{"task", std::get<0>(what)}, {"phase", std::get<1>(what)}, {"reason", joinReasons(f.reasons)},
+                             {"count", f.trials.size()}, {"trials", f.trials}, {"replay", replayCommand(dir, f.trials.front())}});
+  }
 
   SummaryFiles files{dir / "summary.json", dir / "summary.md", static_cast<int>(t.rows.size())};
   std::ofstream(files.json) << s.dump(2) << "\n";
@@ -338,12 +352,18 @@ SummaryFiles writeSummary(const std::filesystem::path& dir) {
   }
   md << "\n## Failures, most frequent first\n\n";
   if (s["failures"].empty()) md << "None.\n";
-  else md << "| count | task | phase | reason |\n|---|---|---|---|\n";
+  else md << "The replay command of each runs its first example again (a crashed trial's may crash again) and writes its 3D replay.\n\n"
+             "| count | task | phase | reason | replay the first |\n|---|---|---|---|---|\n";
   for (const json& f : s["failures"])
     md << "| " << f["count"].get<int>() << " | " << f["task"].get<std::string>() << " | " << f["phase"].get<std::string>() << " | "
-       << f["reason"].get<std::string>() << " |\n";
+       << f["reason"].get<std::string>() << " | `" << f["replay"].get<std::string>() << "` |\n";
   std::ofstream(files.markdown) << md.str();
   return files;
+}
+
+std::string replayCommand(const std::filesystem::path& dir, std::uint64_t index) {
+  const std::string n = std::to_string(index);
+  return "build/panelsim run --from " + dir.string() + " --trial " + n + " --out " + (dir / "replays" / ("trial-" + n)).string();
 }
 
 bool writePlots(const std::filesystem::path& dir, const std::filesystem::path& dataDir) {

@@ -5,6 +5,7 @@
 // controller when the study switches it; failing phases and reasons ranked, and error
 // distributions. Made from study.json and trials.csv alone, so `panelsim report DIR` remakes it
 // for a merged or resumed folder.
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -22,7 +23,12 @@ struct SummaryFiles {
 std::string reasonPattern(const std::string& reason);
 std::string joinReasons(const std::vector<std::string>& reasons);
 
-// Writes DIR/summary.json and DIR/summary.md.
+// The command that runs trial `index` of the study in `dir` again, exactly as it ran, and writes
+// its outputs and replay into dir/replays/trial-<index>.
+std::string replayCommand(const std::filesystem::path& dir, std::uint64_t index);
+
+// Writes DIR/summary.json and DIR/summary.md; each failure class names its trials and the replay
+// command of its first.
 SummaryFiles writeSummary(const std::filesystem::path& dir);
 
 // Runs scripts/plot_study.py on DIR with Debian's python (matplotlib); returns false, with a

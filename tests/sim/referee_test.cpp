@@ -96,3 +96,33 @@ TEST(Referee, WaypointErrorsCompareTruthWithBeliefAndTarget) {
   EXPECT_NEAR(r.waypointErrors()[0].believedError, 0.05, 1e-9);
   EXPECT_NEAR(r.waypointErrors()[0].targetError, 0.0, 1e-9);
 }
+
+TEST(Referee, RecordsEachContactAsItBeginsWithItsPairAndPoint) {
+  const auto w = tank();
+  sim::Referee r(w);
+  model::TrueState s = restState(*w, w->initialArmPosture(model::Task::Valve));
+  r.beginTask(model::Task::Valve);
+  r.observe(s);
+  const auto touch = [&](double t, const std::string& pair) {
+    s.time = t;
+    s.armPanelContact = !pair.empty();
+    s.contactDescription = pair;
+    s.contactPoint = core::Vec3(t, 0.0, 0.0);
+    r.observe(s);
+  };
+  touch(1.00, "part3–panel");
+  touch(1.02, "part3–panel");  // held: the same contact
+  touch(1.04, "part4_jaw1–socket");
+  touch(1.06, "");
+  touch(1.08, "part3–panel");  // again, after a break
+  ASSERT_EQ(r.contacts().size(), 3u);
+  EXPECT_EQ(r.contacts()[0].pair, "part3–panel");
+  EXPECT_DOUBLE_EQ(r.contacts()[0].time, 1.00);
+  EXPECT_DOUBLE_EQ(r.contacts()[0].wPoint.x(), 1.00);
+  EXPECT_EQ(r.contacts()[1].pair, "part4_jaw1–socket");
+  EXPECT_DOUBLE_EQ(r.contacts()[2].time, 1.08);
+  // The first of them is also the task's failure.
+  const sim::Verdict v = r.endTask(model::Task::Valve, s);
+  EXPECT_FALSE(v.success);
+  EXPECT_NE(v.reason.find("part3–panel"), std::string::npos) << v.reason;
+}
