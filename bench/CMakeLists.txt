@@ -3,7 +3,7 @@ file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cp
 foreach(source ${bench_sources})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE panelsim_study benchmark::benchmark)
+  target_link_libraries(${name} PRIVATE panelsim_study panelsim_replay benchmark::benchmark)
   target_compile_definitions(${name} PRIVATE PANELSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   panelsim_warnings(${name})
 endforeach()

@@ -27,8 +27,7 @@ void writeReplays(const std::filesystem::path& dir, const std::filesystem::path&
       const std::filesystem::path out = dir / "replays" / ("trial-" + std::to_string(trials[i]));
       std::fprintf(stderr, "replaying trial %llu (%s %s) into %s\n", static_cast<unsigned long long>(trials[i]), f.at("task").get<std::string>().c_str(),
                    f.at("phase").get<std::string>().c_str(), out.c_str());
-      std::filesystem::create_directories(out);
-      TrialRun run = runTrial(t.setup, false);
+      TrialRun run = runTrial(t.setup, out);
       run.trial["study"] = studyEntry(t, &run.intervention.result, "", run.wallTime);
       writeRunFolder(out, run, {true, true});
       checkReproduced(t, run.trial["study"]);

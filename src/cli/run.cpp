@@ -2,7 +2,6 @@
 // or, with --from STUDY_DIR --trial N, a trial of a study run again exactly as the study ran it.
 #include <algorithm>
 #include <cstdio>
-#include <filesystem>
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
@@ -50,12 +49,10 @@ void printWritten(const std::string& out, const std::vector<std::string>& writte
 // run --from: the study's trial, its outputs, and the check that it came out as the study's row.
 void runStudyTrial(const RunArgs& a) {
   const StudyTrial t = loadStudyTrial(a.from, a.trial);
-  std::fprintf(stderr, "panelsim run: trial %llu of %s (%s, seed %llu)\n", static_cast<unsigned long long>(t.index), t.dir.c_str(),
-               t.spec.file.c_str(), static_cast<unsigned long long>(t.setup.seed));
-  std::filesystem::create_directories(a.out);
   TrialRun run;
   try {
-    run = runTrial(t.setup, true);
+    run = runTrial(t.setup, a.out, "panelsim run: trial " + std::to_string(t.index) + " of " + t.dir.string() + " (" + t.spec.file.string() +
+                                ", seed " + std::to_string(t.setup.seed) + ")");
   } catch (const std::exception& e) {
     // The study recorded a trial that threw as a row with status error: so is this one. A trial
     // the study ran to its end that throws here fails with its own message.
@@ -114,9 +111,7 @@ void addRunCommand(CLI::App& app) {
     setup.tasks = tasksOf(a->task);
     setup.seed = a->seed;
     setup.timeLimit = a->timeLimit;
-    std::fprintf(stderr, "panelsim run: %s, %s, seed %llu\n", setup.world.c_str(), a->task.c_str(), static_cast<unsigned long long>(a->seed));
-    std::filesystem::create_directories(a->out);
-    const TrialRun run = runTrial(setup, true);
+    const TrialRun run = runTrial(setup, a->out, "panelsim run: " + setup.world.string() + ", " + a->task + ", seed " + std::to_string(a->seed));
     printReport(run.intervention.result);
     printWritten(a->out, writeRunFolder(a->out, run, {true, !a->noReplay}));
     if (!run.intervention.result.success()) throw ExitStatus{1};

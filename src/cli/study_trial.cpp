@@ -11,13 +11,13 @@
 namespace panelsim::cli {
 namespace {
 
-// The study file: beside its results when it is there (a shipped study), else where study.json
-// says it was when the study ran (a path relative to where it was started).
+// The study file where study.json says it was when the study ran (a path relative to where it
+// was started), else beside its results (a study folder moved, or run from elsewhere).
 std::filesystem::path studyFile(const std::filesystem::path& dir, const study::StudyMeta& meta) {
   const std::filesystem::path recorded = meta.studyFile;
   const std::filesystem::path beside = dir / recorded.filename();
-  if (std::filesystem::exists(beside)) return beside;
   if (std::filesystem::exists(recorded)) return recorded;
+  if (std::filesystem::exists(beside)) return beside;
   throw core::InputError({(dir / "study.json").string(), 0}, "study_file",
                          "'" + recorded.string() + "' is neither in " + dir.string() + " nor where the study ran");
 }

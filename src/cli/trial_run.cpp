@@ -44,14 +44,16 @@ nlohmann::json toJson(const mission::TrialResult& r, const TrialSetup& setup, co
 
 }  // namespace
 
-TrialRun runTrial(const TrialSetup& setup, bool progress) {
+TrialRun runTrial(const TrialSetup& setup, const std::filesystem::path& out, const std::string& banner) {
   const auto start = std::chrono::steady_clock::now();
   TrialRun run;
   run.world = model::loadWorld(setup.world, dataDir(), setup.overrides);
+  std::filesystem::create_directories(out);
   mission::InterventionOptions options;
   options.timeLimit = setup.timeLimit;
   options.record = true;
-  if (progress) {
+  if (!banner.empty()) {
+    std::fprintf(stderr, "%s\n", banner.c_str());
     options.onPhase = [](const mission::PhaseRecord& p) {
       std::fprintf(stderr, "[%7.2f s] %-8s %-26s %s%s\n", p.end, p.task.c_str(), p.name.c_str(), p.ok ? "ok" : "FAILED: ", p.reason.c_str());
     };

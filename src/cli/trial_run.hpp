@@ -30,9 +30,11 @@ struct TrialRun {
   nlohmann::json trial;    // what trial.json holds
 };
 
-// Loads the world and runs the trial, recording its timeseries; `progress` prints each phase as
-// it ends on stderr. Bad input throws core::InputError.
-TrialRun runTrial(const TrialSetup& setup, bool progress);
+// Loads the world, makes the output folder `out` (so that one that cannot be made fails before
+// the trial, and bad input leaves nothing behind) and runs the trial, recording its timeseries.
+// With a `banner`, prints it once the world has loaded, then each phase as it ends, on stderr.
+// Bad input throws core::InputError.
+TrialRun runTrial(const TrialSetup& setup, const std::filesystem::path& out, const std::string& banner = "");
 
 struct RunFolderOptions {
   bool plots = true;

@@ -22,14 +22,21 @@ std::string expectedHeader() {
   std::string h = "time,task,phase";
   for (const char* prefix : {"true_", "est_", "cmd_"})
     for (const char* joint : {"Slew", "Shoulder", "Elbow", "JawRotate"}) h += std::string(",") + prefix + joint;
-  return h + ",true_jaw,gripper_cmd,wrist_current_A,ee_error_m,base_dx_m,base_dy_m,base_dz_m,valve_angle_rad,connector_depth_m,detections,grasp";
+  h += ",true_jaw,gripper_cmd,wrist_current_A,ee_error_m,base_dx_m,base_dy_m,base_dz_m,valve_angle_rad,connector_depth_m,detections,grasp,est_jaw";
+  for (const char* body : {"vehicle_", "connector_"})
+    for (const char* f : {"x", "y", "z", "qx", "qy", "qz", "qw"}) h += std::string(",") + body + f;
+  h += ",water_vx_mps,water_vy_mps,water_vz_mps";
+  for (const char* f : {"x", "y", "z", "qx", "qy", "qz", "qw"}) h += std::string(",believed_object_") + f;
+  return h + ",target_x_m,target_y_m,target_z_m";
 }
 
+// Fields of a CSV line, empty ones included (the believed object and target are empty until known).
 std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> fields;
-  std::stringstream s(line);
-  std::string f;
-  while (std::getline(s, f, ',')) fields.push_back(f);
+  std::vector<std::string> fields(1);
+  for (const char ch : line) {
+    if (ch == ',') fields.emplace_back();
+    else fields.back() += ch;
+  }
   return fields;
 }
 

@@ -80,7 +80,8 @@ cv::Mat projectedLink(const model::World& world, const sim::TimeseriesRow& row, 
     std::vector<cv::Point> pixels;
     for (const core::Vec3& v : g.mesh.vertices) {
       const Eigen::Vector4d clip = P * V * (wMl * v).homogeneous();
-      const double x = (clip.x() / clip.w() + 1.0) / 2.0 * width, y = (1.0 - clip.y() / clip.w()) / 2.0 * height;
+      // WebGL's pixel i spans [i, i + 1]; OpenCV's is centred on i.
+      const double x = (clip.x() / clip.w() + 1.0) / 2.0 * width - 0.5, y = (1.0 - clip.y() / clip.w()) / 2.0 * height - 0.5;
       pixels.emplace_back(static_cast<int>(std::lround(x * (1 << kShift))), static_cast<int>(std::lround(y * (1 << kShift))));
     }
     for (const auto& t : g.mesh.triangles) {
@@ -149,7 +150,8 @@ TEST(ReplayPage, ABothTaskRunLoadsCleanPlaysAndDrawsTheArmWhereTheTruthIs) {
     const cv::Mat expected = projectedLink(*world, rowAt(rows, p.time), p.link, report.at("camera"));
     ASSERT_GT(cv::countNonZero(expected), 200) << p.name << ": the link should be in view";
     const cv::Point2d a = centroid(drawn), b = centroid(expected);
-    EXPECT_LT(cv::norm(a - b), 1.5) << p.name << ": drawn at " << a << ", the truth projects to " << b;
+    std::printf("%-16s drawn %.2f px from the truth's projection, overlap %.3f\n", p.name.c_str(), cv::norm(a - b), overlap(drawn, expected));
+    EXPECT_LT(cv::norm(a - b), 1.0) << p.name << ": drawn at " << a << ", the truth projects to " << b;
     EXPECT_GT(overlap(drawn, expected), 0.9) << p.name;
   }
 }
@@ -176,6 +178,7 @@ std::vector<double> ghostOffsets(const std::string& run) {
     const cv::Point2d a = centroid(drawnLink(shots / ("probe_true_" + link + ".png")));
     const cv::Point2d b = centroid(drawnLink(shots / ("probe_ghost_" + link + ".png")));
     offsets.push_back(cv::norm(a - b));
+    std::printf("%s %-10s ghost %.2f px from the true arm\n", run.c_str(), link.c_str(), offsets.back());
   }
   return offsets;
 }

@@ -87,9 +87,13 @@ TEST(Timeseries, ReadsBackWhatItWrote) {
     EXPECT_TRUE(b.wMh.isApprox(a.wMh, 1e-5));
     EXPECT_TRUE(b.waterVelocity.isApprox(a.waterVelocity, 1e-5));
     EXPECT_EQ(b.robot.bMo.has_value(), a.robot.bMo.has_value());
-    if (a.robot.bMo) EXPECT_TRUE(b.robot.bMo->isApprox(*a.robot.bMo, 1e-5));
+    if (a.robot.bMo) {
+      EXPECT_TRUE(b.robot.bMo->isApprox(*a.robot.bMo, 1e-5));
+    }
     EXPECT_EQ(b.robot.target.has_value(), a.robot.target.has_value());
-    if (a.robot.target) EXPECT_TRUE(b.robot.target->isApprox(*a.robot.target, 1e-6));
+    if (a.robot.target) {
+      EXPECT_TRUE(b.robot.target->isApprox(*a.robot.target, 1e-6));
+    }
   }
 }
 
