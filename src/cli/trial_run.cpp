@@ -33,7 +33,7 @@ nlohmann::json toJson(const mission::TrialResult& r, const TrialSetup& setup, co
   j["waypoint_errors"] = nlohmann::json::array();
   for (const auto& e : r.waypointErrors) {
     j["waypoint_errors"].push_back(
-        {{"task", e.task}, {"waypoint", e.waypoint}, {"believed_error_m", e.believedError}, {"target_error_m", e.targetError}});
+        {{"task", e.task}, {"waypoint", e.waypoint}, {"time_s", e.time}, {"believed_error_m", e.believedError}, {"target_error_m", e.targetError}});
   }
   j["contacts"] = nlohmann::json::array();
   for (const auto& c : r.contacts) {

@@ -52,7 +52,7 @@ void Referee::waypoint(model::Task task, const std::string& name, const core::Ve
   // tasks' waypoints are written in the device's frame on the panel (the hot-stab's as seated).
   const core::Pose bMo = truth.wMl[w.arm.baseLink].inverse() * truth.wMp * w.pMo(task);
   const core::Vec3 target = bMo * core::Vec3(0.0, 0.0, w.task(task).waypointOffset(name));
-  errors_.push_back({model::taskName(task), name, (e - believed).norm(), (e - target).norm()});
+  errors_.push_back({model::taskName(task), name, truth.time, (e - believed).norm(), (e - target).norm()});
 }
 
 Verdict Referee::endTask(model::Task task, const model::TrueState& truth) {

@@ -17,6 +17,7 @@ namespace panelsim::sim {
 struct WaypointError {
   std::string task;
   std::string waypoint;
+  double time = 0.0;           // s, when the robot said it was there
   double believedError = 0.0;  // |true − believed| end-effector position
   double targetError = 0.0;    // |true end-effector − true target|
 };

@@ -42,7 +42,7 @@ inline mission::TrialResult standInTrial(std::shared_ptr<const model::World> wor
     }
     t.duration = 10.0 + static_cast<double>(seed % 1000) / 100.0;
     r.tasks.push_back(t);
-    r.waypointErrors.push_back({t.task, "manipulation", static_cast<double>(seed % 97) / 1e4, static_cast<double>(seed % 89) / 1e4});
+    r.waypointErrors.push_back({t.task, "manipulation", 0.0, static_cast<double>(seed % 97) / 1e4, static_cast<double>(seed % 89) / 1e4});
   }
   r.simulatedTime = 25.0;
   return r;

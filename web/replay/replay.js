@@ -326,8 +326,8 @@ function summaryHtml() {
   return html;
 }
 document.getElementById('summary').innerHTML = summaryHtml();
-document.getElementById('legend').innerHTML = LEGEND.map(([k, text]) =>
-  `<div><span style="background:#${COLOURS[k].toString(16).padStart(6, '0')}"></span>${escapeHtml(text)}</div>`).join('');
+document.getElementById('legend').innerHTML = '<details><summary>colours</summary>' + LEGEND.map(([k, text]) =>
+  `<div><span style="background:#${COLOURS[k].toString(16).padStart(6, '0')}"></span>${escapeHtml(text)}</div>`).join('') + '</details>';
 const readout = document.getElementById('readout');
 const deg = (r) => (r * 180 / Math.PI).toFixed(2);
 function updateReadout() {
@@ -345,7 +345,7 @@ function updateReadout() {
   html += `wrist current ${frames.wristCurrent[i].toFixed(3)} A<br>` +
           `end-effector error (true \u2212 believed) ${(1000 * frames.eeError[i]).toFixed(1)} mm<br>` +
           `valve ${deg(frames.valve[i])}\u00b0 \u00b7 connector in ${(1000 * frames.depth[i]).toFixed(1)} mm \u00b7 grasp ${['none', 'valve', 'hotstab'][frames.grasp[i]]}<br>`;
-  const reached = (trial.waypoint_errors || []).filter((e) => e.task === task);
+  const reached = (trial.waypoint_errors || []).filter((e) => e.task === task && e.time_s <= t + 1e-9);
   if (reached.length) {
     html += 'waypoints reached (true \u2212 believed, true \u2212 target): ' +
             reached.map((e) => `${escapeHtml(e.waypoint)} ${(1000 * e.believed_error_m).toFixed(1)}/${(1000 * e.target_error_m).toFixed(1)} mm`).join(', ') + '<br>';
@@ -395,9 +395,9 @@ function defaultView() {
   const face = new THREE.Vector3().setFromMatrixPosition(panel.matrix);
   const normal = new THREE.Vector3(0, 0, 1).transformDirection(panel.matrix);
   const side = new THREE.Vector3().crossVectors(normal, new THREE.Vector3(0, 0, 1)).normalize();
-  const centre = base.clone().lerp(face, 0.5).add(new THREE.Vector3(0, 0, -0.1));
+  const centre = base.clone().lerp(face, 0.6).add(new THREE.Vector3(0, 0, -0.15));
   controls.target.copy(centre);
-  camera.position.copy(centre).addScaledVector(side, 1.9).addScaledVector(normal, 0.55).add(new THREE.Vector3(0, 0, 0.3));
+  camera.position.copy(centre).addScaledVector(side, 1.35).addScaledVector(normal, 1.1).add(new THREE.Vector3(0, 0, 0.25));
   camera.lookAt(centre);
   controls.update();
 }
