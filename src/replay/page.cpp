@@ -1,6 +1,7 @@
 #include "replay/page.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <fstream>
 #include <memory>
 #include <mutex>
@@ -83,7 +84,9 @@ const PageSources& pageSources(const std::filesystem::path& dataDir) {
 
 std::string replayPage(const PageSources& sources, const model::World& world, const nlohmann::json& trial,
                        const std::vector<sim::TimeseriesRow>& rows) {
-  std::string data = "{\"trial\":" + trial.dump() + ",\"scene\":" + sceneJson(world).dump() + ",\"frames\":" + framesJson(world, rows) + "}";
+  // The seed as text as well: a 64-bit seed does not survive JavaScript's numbers.
+  const std::string seed = trial.contains("seed") ? std::to_string(trial.at("seed").get<std::uint64_t>()) : "";
+  std::string data = "{\"seed\":\"" + seed + "\",\"trial\":" + trial.dump() + ",\"scene\":" + sceneJson(world).dump() + ",\"frames\":" + framesJson(world, rows) + "}";
   // '<' appears only inside JSON strings, where "\u003c" reads the same: the data can neither close
   // its <script> element nor open a comment in it.
   std::string escaped;

@@ -21,22 +21,19 @@ std::string readAll(const std::filesystem::path& f) {
   return s.str();
 }
 
-// One valve run, made once for this test binary's cases.
-std::filesystem::path valveRun() {
-  static const std::filesystem::path dir = [] {
-    const auto d = scratchDir("replay_valve");
-    std::filesystem::remove_all(d);
-    const RunResult r = runPanelsim("run --task valve --vision ideal --out " + d.string());
-    EXPECT_EQ(r.status, 0) << r.output;
-    return d;
-  }();
-  return dir;
+// A valve run in a folder of the test's own (CTest runs the cases at once).
+std::filesystem::path valveRun(const std::string& name) {
+  const auto d = scratchDir("replay_valve_" + name);
+  std::filesystem::remove_all(d);
+  const RunResult r = runPanelsim("run --task valve --vision ideal --out " + d.string());
+  EXPECT_EQ(r.status, 0) << r.output;
+  return d;
 }
 
 }  // namespace
 
 TEST(Replay, RunWritesThePageAndReplayRemakesIt) {
-  const auto dir = valveRun();
+  const auto dir = valveRun("remade");
   ASSERT_TRUE(std::filesystem::exists(dir / "replay.html"));
   const std::string page = readAll(dir / "replay.html");
   // Self-contained: three.js inlined, nothing fetched.
@@ -63,7 +60,7 @@ TEST(Replay, NoReplaySkipsThePage) {
 }
 
 TEST(Replay, AFolderWithoutOrWithABrokenRecordIsALocatedError) {
-  const auto good = valveRun();
+  const auto good = valveRun("broken");
   const auto base = scratchDir("replay_bad");
   const auto copy = [&](const std::string& name) {
     const auto d = base / name;

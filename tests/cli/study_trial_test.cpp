@@ -32,28 +32,26 @@ std::vector<std::string> csvFields(const std::string& line) {
   return fields;
 }
 
-// A study of two valve trials, the second on a valve that will not turn (it fails): made once for
-// this binary's cases, into its own folder.
-std::filesystem::path study() {
-  static const std::filesystem::path dir = [] {
-    const auto d = scratchDir("study_trial");
-    std::filesystem::remove_all(d);
-    std::filesystem::create_directories(d);
-    writeFile(d / "study.yaml", "world: " + std::string(PANELSIM_SOURCE_DIR) + "/worlds/tank.yaml\ntasks: valve\ntrials: 2\nseed: 3\n"
-                                "time_limit: 40\nfactors:\n  vision.mode: {fixed: ideal}\n"
-                                "  panel.valve.breakaway_torque: {levels: [0.6, 50]}\n");
-    const RunResult r = runPanelsim("study " + (d / "study.yaml").string() + " --threads 2 --out " + (d / "out").string());
-    EXPECT_EQ(r.status, 0) << r.output;
-    return d;
-  }();
-  return dir;
+// A study of two valve trials, the second on a valve that will not turn (it fails), in a folder
+// of the test's own (CTest runs the cases at once, each in a process of its own).
+std::filesystem::path study(const std::string& name) {
+  const auto d = scratchDir("study_trial_" + name);
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  writeFile(d / "study.yaml", "world: " + std::string(PANELSIM_SOURCE_DIR) + "/worlds/tank.yaml\ntasks: valve\ntrials: 2\nseed: 3\n"
+                              "time_limit: 40\nfactors:\n  vision.mode: {fixed: ideal}\n"
+                              "  panel.valve.breakaway_torque: {levels: [0.6, 50]}\n");
+  const RunResult r = runPanelsim("study " + (d / "study.yaml").string() + " --threads 2 --out " + (d / "out").string());
+  EXPECT_EQ(r.status, 0) << r.output;
+  return d;
 }
 
 }  // namespace
 
 TEST(StudyTrial, RunFromAStudyReproducesItsRowFieldForField) {
-  const auto out = study() / "out";
-  const auto run = study() / "trial1";
+  const auto base = study("from");
+  const auto out = base / "out";
+  const auto run = base / "trial1";
   std::filesystem::remove_all(run);
   const RunResult r = runPanelsim("run --from " + out.string() + " --trial 1 --out " + run.string());
   EXPECT_EQ(r.status, 1) << r.output;  // the study's trial 1 failed its task
@@ -77,7 +75,7 @@ TEST(StudyTrial, RunFromAStudyReproducesItsRowFieldForField) {
 }
 
 TEST(StudyTrial, AChangedStudyAnUnknownTrialOrADifferentRowIsRefused) {
-  const auto base = study();
+  const auto base = study("refused");
   const auto copyOf = [&](const std::string& name) {
     const auto d = base / name;
     std::filesystem::remove_all(d);
@@ -127,7 +125,7 @@ TEST(StudyTrial, AChangedStudyAnUnknownTrialOrADifferentRowIsRefused) {
 }
 
 TEST(StudyTrial, TheSummaryNamesEachFailuresReplayAndReportWritesThem) {
-  const auto out = study() / "out";
+  const auto out = study("report") / "out";
   const std::string summary = readAll(out / "summary.md");
   const std::string command = "build/panelsim run --from " + out.string() + " --trial 1 --out " + (out / "replays" / "trial-1").string();
   EXPECT_NE(summary.find(command), std::string::npos) << summary;

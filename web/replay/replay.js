@@ -297,11 +297,9 @@ function show(i) {
 
 // --- follow the gripper: the orbit's centre rides on the true end-effector ------------------------------
 const follow = document.getElementById('follow');
-const lastTip = new THREE.Vector3();
 function followGripper() {
   camera.position.add(tip.clone().sub(controls.target));
   controls.target.copy(tip);
-  lastTip.copy(tip);
 }
 follow.addEventListener('change', () => {
   if (follow.checked) {
@@ -316,7 +314,7 @@ follow.addEventListener('change', () => {
 // --- the text: the trial, and the numbers at the cursor -------------------------------------------------
 const escapeHtml = (s) => String(s).replace(/[&<>"]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;' }[c]));
 function summaryHtml() {
-  let html = `<b>panelsim run</b> \u2014 world ${escapeHtml(scene.world)}, seed ${escapeHtml(trial.seed)}, ` +
+  let html = `<b>panelsim run</b> \u2014 world ${escapeHtml(scene.world)}, seed ${escapeHtml(data.seed)}, ` +
              `visual kinematic controller ${trial.visual_kinematic_controller ? 'on' : 'off'}<br>`;
   for (const t of trial.tasks || []) {
     html += `${escapeHtml(t.task)}: ` + (t.success ? '<span class="ok">succeeded</span>'
@@ -473,7 +471,8 @@ drawPhases();
 render();
 const start = new URLSearchParams(location.hash.slice(1));
 if (start.has('t')) window.panelsimReplay.setTime(Number(start.get('t')));
+if (start.has('follow')) { follow.checked = true; follow.dispatchEvent(new Event('change')); }
 if (start.has('play')) setPlaying(true);
 window.panelsimReplay.ready = true;
-document.title = `panelsim replay: ${scene.world}, seed ${trial.seed}`;
+document.title = `panelsim replay: ${scene.world}, seed ${data.seed}`;
 requestAnimationFrame(loop);
