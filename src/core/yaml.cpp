@@ -3,9 +3,23 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <map>
 #include <sstream>
 
+#include "core/input_file.hpp"
+
 namespace panelsim::core {
+
+namespace {
+const char* kindName(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Map: return "a mapping";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Null: return "nothing";
+    default: return "a single value";
+  }
+}
+}  // namespace
 
 std::string Bound::violation(double value) const {
   if (!std::isfinite(value)) return "must be a finite number, got " + formatNumber(value);
@@ -24,23 +38,66 @@ std::string Bound::violation(double value) const {
   return "";
 }
 
-YamlMap YamlMap::loadFile(const std::filesystem::path& file) {
-  const std::string name = file.string();
-  if (!std::filesystem::exists(file)) throw InputError({name, 0}, "", "no such file");
-  if (std::filesystem::is_directory(file)) throw InputError({name, 0}, "", "is a folder, not a YAML file");
+namespace {
+// yaml-cpp keeps every pair of a mapping, so a key written twice would silently read as its
+// first value; an alias shares the node it names, so a few lines can stand for 2^30 values
+// (a "billion laughs"). One walk over the document rejects both, before any reader sees it.
+struct DocumentWalk {
+  const std::string& file;
+  std::vector<std::string> path;  // the key path of the node being checked, built only for errors
+  std::size_t count = 0;
+
+  std::string keyPath() const {
+    std::string out;
+    for (const auto& part : path) out += (out.empty() ? "" : ".") + part;
+    return out;
+  }
+  void check(const YAML::Node& node) {
+    if (++count > kMaxYamlNodes) {
+      throw InputError({file, node.Mark().line + 1}, keyPath(),
+                       "more than " + std::to_string(kMaxYamlNodes) + " values, counting each use of an alias (*name) as a copy");
+    }
+    if (node.IsSequence()) {
+      std::size_t i = 0;
+      for (const auto& item : node) {
+        path.push_back(std::to_string(i++));
+        check(item);
+        path.pop_back();
+      }
+    } else if (node.IsMap()) {
+      std::map<std::string, int> firstLine;
+      for (const auto& kv : node) {
+        const int line = kv.first.Mark().line + 1;
+        if (!kv.first.IsScalar()) throw InputError({file, line}, keyPath(), std::string("a key must be a single word, got ") + kindName(kv.first));
+        path.push_back(kv.first.Scalar());
+        if (const auto [it, fresh] = firstLine.emplace(path.back(), line); !fresh) {
+          throw InputError({file, line}, keyPath(), "duplicate key (first at line " + std::to_string(it->second) + ")");
+        }
+        check(kv.second);
+        path.pop_back();
+      }
+    }
+  }
+};
+}  // namespace
+
+YamlMap YamlMap::parse(const std::string& text, const std::string& file) {
   YAML::Node root;
   try {
-    root = YAML::LoadFile(name);
+    root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
-    throw InputError({name, e.mark.line + 1}, "", "broken YAML: " + e.msg);
+    throw InputError({file, e.mark.line + 1}, "", "broken YAML: " + e.msg);
   } catch (const YAML::Exception& e) {
-    throw InputError({name, 0}, "", std::string("cannot read: ") + e.what());
+    throw InputError({file, 0}, "", std::string("cannot read: ") + e.what());
   }
   if (!root.IsMap()) {
-    throw InputError({name, root.Mark().line + 1}, "", "the top level must be a mapping of keys to values");
+    throw InputError({file, root.Mark().line + 1}, "", "the top level must be a mapping of keys to values");
   }
-  return YamlMap(root, name, "");
+  DocumentWalk{file, {}, 0}.check(root);
+  return YamlMap(root, file, "");
 }
+
+YamlMap YamlMap::loadFile(const std::filesystem::path& file) { return parse(readInputFile(file, kMaxYamlBytes, "a YAML file"), file.string()); }
 
 YamlMap::YamlMap(YAML::Node node, std::string file, std::string keyPath)
     : node_(std::move(node)), file_(std::make_shared<const std::string>(std::move(file))), path_(std::move(keyPath)) {
@@ -74,17 +131,6 @@ YAML::Node YamlMap::value(const std::string& key) {
   const YAML::Node& n = node_;
   return has(key) ? n[key] : YAML::Node(YAML::NodeType::Undefined);
 }
-
-namespace {
-const char* kindName(const YAML::Node& n) {
-  switch (n.Type()) {
-    case YAML::NodeType::Map: return "a mapping";
-    case YAML::NodeType::Sequence: return "a list";
-    case YAML::NodeType::Null: return "nothing";
-    default: return "a single value";
-  }
-}
-}  // namespace
 
 double YamlMap::number(const std::string& key, const YAML::Node& n, Bound bound) const {
   if (!n.IsScalar()) throw error(key, std::string("expected a number, got ") + kindName(n));
@@ -247,7 +293,7 @@ YamlMap YamlMap::map(const std::string& key) {
 std::vector<std::string> YamlMap::keys() const {
   std::vector<std::string> out;
   if (!node_.IsMap()) return out;
-  for (const auto& kv : node_) out.push_back(kv.first.as<std::string>());
+  for (const auto& kv : node_) out.push_back(kv.first.Scalar());
   return out;
 }
 
@@ -271,7 +317,7 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
 void YamlMap::finish() const {
   if (!node_.IsMap()) return;
   for (const auto& kv : node_) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string& key = kv.first.Scalar();
     if (known_.count(key)) continue;
     std::string hint;
     std::size_t best = 3;

@@ -31,10 +31,18 @@ struct Bound {
   std::string violation(double value) const;
 };
 
+// A document may hold at most this many values (scalars, lists and mappings), each use of an
+// alias counted as a copy of what it names: a bound on what an alias bomb can make readers walk.
+constexpr std::size_t kMaxYamlNodes = 1000000;
+
 class YamlMap {
  public:
-  // Parses `file`; broken YAML or a top level that is not a mapping is an InputError.
+  // Parses `file` (at most core::kMaxYamlBytes). Broken YAML, a top level that is not a mapping,
+  // a key written twice in one mapping, a key that is not a single word, or more than
+  // kMaxYamlNodes values are InputErrors.
   static YamlMap loadFile(const std::filesystem::path& file);
+  // The same checks on YAML text; `file` names it in errors.
+  static YamlMap parse(const std::string& text, const std::string& file);
   // A map over an already parsed node (`file` names it in errors; `keyPath` is its position).
   YamlMap(YAML::Node node, std::string file, std::string keyPath);
 

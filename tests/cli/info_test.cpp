@@ -55,6 +55,10 @@ INSTANTIATE_TEST_SUITE_P(
     Table, MalformedWorld,
     ::testing::Values(
         BadWorld{"broken_yaml", "panel:\n  valve: [1, 2\n", ":3: broken YAML"},
+        BadWorld{"duplicate_top", "name: a\nvehicle: {mode: docked}\nname: b\n", ":3: name: duplicate key (first at line 1)"},
+        BadWorld{"duplicate_nested", "panel:\n  valve:\n    mass: 1\n    mass: 2\n", ":4: panel.valve.mass: duplicate key (first at line 3)"},
+        BadWorld{"duplicate_in_list", "perturbation:\n  table:\n    - {t: 0, t: 1, values: [0,0,0,0,0,0]}\n",
+                 ":3: perturbation.table.0.t: duplicate key (first at line 3)"},
         BadWorld{"not_a_map", "- 1\n- 2\n", ":1: the top level must be a mapping"},
         BadWorld{"unknown_top", "name: x\npanle: {}\n", ":2: panle: unknown key (did you mean 'panel'?)"},
         BadWorld{"unknown_nested", "panel:\n  valve:\n    frictoin: 1\n", ":3: panel.valve.frictoin: unknown key"},

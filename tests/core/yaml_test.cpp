@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <functional>
+
 using namespace panelsim::core;
 
 namespace {
@@ -82,4 +86,47 @@ TEST(YamlMap, AMappingOfIndicesChangesElementsOfTheDefault) {
   m.read("offset", offset);
   EXPECT_EQ(offset, (std::vector<double>{0, 0.5, 0, 0}));
   EXPECT_EQ(errorOf([&] { m.read("bad", bad); }), "test.yaml:2: bad[7]: not an index of this list of 2");
+}
+
+TEST(YamlDocument, DuplicateKeysNameBothLinesAtEveryLevel) {
+  EXPECT_EQ(errorOf([] { YamlMap::parse("name: a\nseed: 1\nname: b\n", "w.yaml"); }), "w.yaml:3: name: duplicate key (first at line 1)");
+  EXPECT_EQ(errorOf([] { YamlMap::parse("panel:\n  valve:\n    mass: 1\n    mass: 2\n", "w.yaml"); }),
+            "w.yaml:4: panel.valve.mass: duplicate key (first at line 3)");
+  // Inside a list of mappings, and in flow style.
+  EXPECT_EQ(errorOf([] { YamlMap::parse("panel:\n  obstacles:\n    - {name: bar, mesh: a.obj}\n    - name: x\n      name: y\n", "w.yaml"); }),
+            "w.yaml:5: panel.obstacles.1.name: duplicate key (first at line 4)");
+  EXPECT_EQ(errorOf([] { YamlMap::parse("f: {a: 1, b: 2, a: 3}\n", "w.yaml"); }), "w.yaml:1: f.a: duplicate key (first at line 1)");
+  // The same key in two different mappings is no duplicate.
+  EXPECT_EQ(errorOf([] { YamlMap::parse("a: {x: 1}\nb: {x: 1}\nl: [{x: 1}, {x: 2}]\n", "w.yaml"); }), "");
+}
+
+TEST(YamlDocument, AKeyMustBeASingleWord) {
+  EXPECT_EQ(errorOf([] { YamlMap::parse("a:\n  ? [1, 2]\n  : 3\n", "w.yaml"); }), "w.yaml:2: a: a key must be a single word, got a list");
+}
+
+TEST(YamlDocument, AnAliasBombIsRefusedWithinTheNodeLimit) {
+  // Each level doubles: 2^30 values from 32 lines. The walk stops at kMaxYamlNodes.
+  std::string text = "l0: &l0 [x, x]\n";
+  for (int i = 1; i <= 30; ++i) {
+    text += "l" + std::to_string(i) + ": &l" + std::to_string(i) + " [*l" + std::to_string(i - 1) + ", *l" + std::to_string(i - 1) + "]\n";
+  }
+  const std::string e = errorOf([&] { YamlMap::parse(text, "bomb.yaml"); });
+  EXPECT_NE(e.find("bomb.yaml:"), std::string::npos) << e;
+  EXPECT_NE(e.find("more than 1000000 values, counting each use of an alias"), std::string::npos) << e;
+  // A few aliases are fine.
+  EXPECT_EQ(errorOf([] { YamlMap::parse("a: &p [1, 2]\nb: *p\n", "w.yaml"); }), "");
+}
+
+TEST(YamlDocument, BrokenAndTooDeepYamlAreLocated) {
+  EXPECT_EQ(errorOf([] { YamlMap::parse("a: [1, 2\n", "w.yaml"); }).rfind("w.yaml:", 0), 0u);
+  const std::string deep = "a: " + std::string(5000, '[') + std::string(5000, ']') + "\n";
+  EXPECT_EQ(errorOf([&] { YamlMap::parse(deep, "w.yaml"); }).rfind("w.yaml:1: broken YAML", 0), 0u);
+}
+
+TEST(YamlDocument, LoadFileChecksTheSizeFirst) {
+  const auto file = std::filesystem::temp_directory_path() / "panelsim_yaml_test_huge.yaml";
+  { std::ofstream(file) << "a: 1\n"; }
+  std::filesystem::resize_file(file, 2ull << 30);  // 2 GiB, sparse: nothing is written or read
+  EXPECT_EQ(errorOf([&] { YamlMap::loadFile(file); }), file.string() + ": is 2 GiB, more than the 4 MiB a YAML file may have");
+  std::filesystem::remove(file);
 }

@@ -76,6 +76,8 @@ TEST(PlannerRegistry, BadSetsAreLocatedErrors) {
             ":2: planners.PRM.max_nearest_neighbors: takes whole numbers: 12.5 was stored as 12");
   EXPECT_EQ(loadError("list_value", "planners:\n  RRT:\n    range: [1, 2]\n"), ":3: planners.RRT.range: expected a single value");
   EXPECT_EQ(loadError("no_planners", "planner:\n  RRT: {}\n"), ":1: planners: missing (this key is required)");
+  EXPECT_EQ(loadError("duplicate_label", "planners:\n  RRT: {}\n  PRM: {}\n  RRT: {range: 1}\n"), ":4: planners.RRT: duplicate key (first at line 2)");
+  EXPECT_EQ(loadError("duplicate_param", "planners:\n  RRT:\n    range: 1\n    range: 2\n"), ":4: planners.RRT.range: duplicate key (first at line 3)");
   EXPECT_EQ(loadError("empty", "planners: {}\n"), ":1: planners: names no planner");
 }
 

@@ -28,8 +28,11 @@ TEST(StudySpec, ReadsFactorsAndChecksThemOnTheWorld) {
 }
 
 namespace {
+// A folder per test: ctest runs the tests of this file at once.
+std::filesystem::path errorDir() { return test::freshDir(std::string("spec_error_") + ::testing::UnitTest::GetInstance()->current_test_info()->name()); }
+
 std::string studyError(const std::string& body) {
-  const auto dir = test::freshDir("spec_error");
+  const auto dir = errorDir();
   const auto file = test::writeStudy(dir, body);
   try {
     study::loadStudy(file, test::sourceDir());
@@ -47,6 +50,9 @@ TEST(StudySpec, BadFactorsAreLocatedErrors) {
   EXPECT_NE(studyError("factors:\n  vehicle.mass: {uniform: [-5, 10]}\n").find("must be > 0"), std::string::npos);
   EXPECT_NE(studyError("factors:\n  vehicle.mass: {gaussian: [1, 2]}\n").find("unknown distribution"), std::string::npos);
   EXPECT_NE(studyError("factors:\n  vision.mode: {choice: [corners, blurry]}\n").find("'blurry' is not one of"), std::string::npos);
+  EXPECT_EQ(studyError("trials: 4\nseed: 2\ntrials: 8\n"), (errorDir() / "study.yaml").string() + ":4: trials: duplicate key (first at line 2)");
+  EXPECT_NE(studyError("factors:\n  vehicle.mass: {fixed: 90}\n  vehicle.mass: {fixed: 95}\n").find("study.yaml:4: factors.vehicle.mass: duplicate key (first at line 3)"),
+            std::string::npos);
   EXPECT_NE(studyError("tasks: both\ntrails: 3\n").find("study.yaml:3: trails: unknown key (did you mean 'trials'?)"), std::string::npos);
 }
 
