@@ -13,6 +13,8 @@ if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
 endif()
 
+include(cmake/Sanitizers.cmake)
+
 option(PANELSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PANELSIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 

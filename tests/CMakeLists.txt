@@ -44,3 +44,10 @@ gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 60)
 
 # The layer rules of ../shared/DESIGN.md, checked on the #includes of every source file.
 add_test(NAME layer_rules COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layer_rules.cmake)
+
+# scripts/study_slurm.sh on a one-node Slurm that each test starts and stops (needs root and
+# Debian's slurm-wlm and munge, else skipped). One at a time: the daemons use fixed ports.
+foreach(mode merge requeue)
+  add_test(NAME study_slurm_${mode} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/study_slurm_test.sh ${mode} $<TARGET_FILE:panelsim>)
+  set_tests_properties(study_slurm_${mode} PROPERTIES SKIP_RETURN_CODE 77 RESOURCE_LOCK slurm TIMEOUT 1800)
+endforeach()
