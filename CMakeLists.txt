@@ -14,6 +14,7 @@ if(CCACHE_PROGRAM)
 endif()
 
 include(cmake/Sanitizers.cmake)
+include(cmake/Fuzzing.cmake)
 
 option(PANELSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PANELSIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
@@ -64,6 +65,9 @@ target_compile_definitions(panelsim PRIVATE PANELSIM_SOURCE_DIR="${PROJECT_SOURC
 if(PANELSIM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(PANELSIM_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(PANELSIM_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

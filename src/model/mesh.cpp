@@ -3,11 +3,13 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <assimp/DefaultIOSystem.h>
 #include <assimp/Importer.hpp>
 #include <cctype>
 #include <functional>
 
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 
 namespace panelsim::model {
 
@@ -35,20 +37,52 @@ TriangleMesh TriangleMesh::transformed(const core::Pose& M) const {
   return out;
 }
 
+namespace {
+// Every file assimp opens for a mesh (the mesh itself, an OBJ's material library) is measured
+// first: one over core::kMaxMeshBytes, or a device, is refused before assimp reads a byte of it.
+// A missing material library stays assimp's business (it loads the geometry without it).
+class SizeLimitedIOSystem : public Assimp::DefaultIOSystem {
+ public:
+  Assimp::IOStream* Open(const char* file, const char* mode) override {
+    if (std::filesystem::exists(file)) {
+      try {
+        core::checkInputFile(file, core::kMaxMeshBytes, "a mesh file");
+      } catch (const core::InputError& e) {
+        if (refused.empty()) refused = e.what();
+        return nullptr;
+      }
+    }
+    return DefaultIOSystem::Open(file, mode);
+  }
+  std::string refused;  // the first file refused, as a located message
+};
+}  // namespace
+
 TriangleMesh loadMesh(const MeshRef& ref) {
   const std::string name = ref.file.string();
-  if (!std::filesystem::exists(ref.file)) throw core::InputError({name, 0}, "", "mesh file not found");
-  Assimp::Importer importer;
+  core::checkInputFile(ref.file, core::kMaxMeshBytes, "a mesh file");
   std::string extension = ref.file.extension().string();
   for (auto& ch : extension) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  if (!importer.IsExtensionSupported(extension)) {
-    throw core::InputError({name, 0}, "", "unsupported mesh format '" + extension + "' (assimp cannot read it; use OBJ or STL)");
+  // The formats the project documents and fuzzes; assimp's other importers stay out of reach of
+  // files from pull requests.
+  if (extension != ".obj" && extension != ".stl") {
+    throw core::InputError({name, 0}, "", "unsupported mesh format '" + extension + "' (panelsim reads OBJ and STL)");
   }
+  Assimp::Importer importer;
+  auto* io = new SizeLimitedIOSystem;
+  importer.SetIOHandler(io);  // the importer owns it
   // Keep the file's vertices as they are (no smoothing, no merging across materials): the mesh is
-  // geometry for collisions, not for rendering.
-  const aiScene* scene = importer.ReadFile(name, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                                                     aiProcess_SortByPType);
+  // geometry for collisions, not for rendering. Validation rejects indices past the vertices.
+  const aiScene* scene = importer.ReadFile(name, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType |
+                                                     aiProcess_ValidateDataStructure);
+  if (!io->refused.empty()) throw core::InputError(io->refused);
   if (!scene || !scene->mRootNode) throw core::InputError({name, 0}, "", std::string("assimp cannot load it: ") + importer.GetErrorString());
+  std::size_t triangles = 0;
+  for (unsigned i = 0; i < scene->mNumMeshes; ++i) triangles += scene->mMeshes[i]->mNumFaces;
+  if (triangles > kMaxMeshTriangles) {
+    throw core::InputError({name, 0}, "", "has " + std::to_string(triangles) + " triangles, more than the " + std::to_string(kMaxMeshTriangles) +
+                                              " a mesh may have");
+  }
 
   TriangleMesh mesh;
   mesh.source = name;
@@ -59,7 +93,9 @@ TriangleMesh loadMesh(const MeshRef& ref) {
       const int base = static_cast<int>(mesh.vertices.size());
       for (unsigned v = 0; v < m->mNumVertices; ++v) {
         const aiVector3D p = M * m->mVertices[v];
-        mesh.vertices.push_back(ref.origin * (ref.scale * core::Vec3(p.x, p.y, p.z)));
+        const core::Vec3 vertex = ref.origin * (ref.scale * core::Vec3(p.x, p.y, p.z));
+        if (!vertex.allFinite()) throw core::InputError({name, 0}, "", "vertex " + std::to_string(mesh.vertices.size() + 1) + " is not a finite point");
+        mesh.vertices.push_back(vertex);
       }
       for (unsigned f = 0; f < m->mNumFaces; ++f) {
         if (m->mFaces[f].mNumIndices != 3) continue;  // points and lines carry no surface

@@ -3,6 +3,7 @@
 // planning its FCL models, sensing its occluders. Vertices are in metres, in the frame of the body
 // or link the mesh belongs to (the file's own units and placement are applied on load).
 #include <array>
+#include <cstddef>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -31,8 +32,13 @@ struct MeshRef {
   core::Pose origin = core::Pose::Identity();    // body M mesh
 };
 
-// Loads every mesh in the file (assimp: OBJ, STL, ...) into one, in metres and in the body frame.
-// Throws core::InputError naming the file and assimp's reason when it cannot.
+// A mesh for collisions needs far fewer; the limit keeps a hostile file from filling memory in
+// the physics and planning layers that copy it.
+constexpr std::size_t kMaxMeshTriangles = 1000000;
+
+// Loads every mesh in the file (assimp; OBJ or STL, at most core::kMaxMeshBytes per file it
+// opens, at most kMaxMeshTriangles, finite vertices) into one, in metres and in the body frame.
+// Throws core::InputError naming the file and the reason when it cannot.
 TriangleMesh loadMesh(const MeshRef& ref);
 
 }  // namespace panelsim::model

@@ -30,20 +30,56 @@ TEST(Mesh, ScaleAndOriginApply) {
   EXPECT_NEAR(m.bounds().min().y(), 1.0 - 40.0, 1e-6);  // the 8 cm T-bar along y, in mm, moved 1 m
 }
 
+namespace {
+std::string message(const std::filesystem::path& p) {
+  try {
+    model::loadMesh({p});
+  } catch (const core::InputError& e) {
+    return std::string(e.what());
+  }
+  return std::string();
+}
+}  // namespace
+
 TEST(Mesh, LoadErrorsNameTheFileAndTheReason) {
   const auto dir = std::filesystem::temp_directory_path();
   std::ofstream(dir / "panelsim_bad.obj") << "this is not an obj file\nv 1 2\nf 1 2 3\n";
   std::ofstream(dir / "panelsim_mesh.osg") << "osg";
-  const auto message = [](const std::filesystem::path& p) {
-    try {
-      model::loadMesh({p});
-    } catch (const core::InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
-  EXPECT_NE(message(dir / "absent.obj").find("absent.obj: mesh file not found"), std::string::npos);
-  EXPECT_NE(message(dir / "panelsim_mesh.osg").find("unsupported mesh format '.osg'"), std::string::npos);
+  std::ofstream(dir / "panelsim_mesh.ply") << "ply\nformat ascii 1.0\nelement vertex 0\nend_header\n";
+  std::ofstream(dir / "panelsim_nan.obj") << "v 0 0 0\nv 1 0 0\nv 0 nan 0\nf 1 2 3\n";
+  EXPECT_EQ(message(dir / "absent.obj"), (dir / "absent.obj").string() + ": no such file");
+  EXPECT_NE(message(dir / "panelsim_mesh.osg").find("unsupported mesh format '.osg' (panelsim reads OBJ and STL)"), std::string::npos);
+  // assimp reads PLY, but the project documents OBJ and STL only.
+  EXPECT_NE(message(dir / "panelsim_mesh.ply").find("unsupported mesh format '.ply'"), std::string::npos);
+  EXPECT_EQ(message(dir / "panelsim_nan.obj"), (dir / "panelsim_nan.obj").string() + ": vertex 3 is not a finite point");
   const std::string bad = message(dir / "panelsim_bad.obj");
   EXPECT_NE(bad.find("panelsim_bad.obj"), std::string::npos) << bad;
+}
+
+TEST(Mesh, FilesPastTheLimitsAreRefusedBeforeTheyAreRead) {
+  const auto dir = std::filesystem::temp_directory_path() / "panelsim_mesh_limits";
+  std::filesystem::create_directories(dir);
+  // 2 GiB, sparse: nothing is written, and nothing may be read.
+  const auto huge = dir / "huge.stl";
+  std::ofstream(huge) << "solid huge\n";
+  std::filesystem::resize_file(huge, 2ull << 30);
+  EXPECT_EQ(message(huge), huge.string() + ": is 2 GiB, more than the 64 MiB a mesh file may have");
+  // So is a material library an OBJ names.
+  std::ofstream(dir / "huge.mtl") << "newmtl a\n";
+  std::filesystem::resize_file(dir / "huge.mtl", 2ull << 30);
+  std::ofstream(dir / "with_mtl.obj") << "mtllib huge.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  EXPECT_EQ(message(dir / "with_mtl.obj"), (dir / "huge.mtl").string() + ": is 2 GiB, more than the 64 MiB a mesh file may have");
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Mesh, MoreTrianglesThanTheLimitIsAnError) {
+  // 8 bytes a triangle: the limit is reachable within the file size limit.
+  const auto file = std::filesystem::temp_directory_path() / "panelsim_mesh_many.obj";
+  {
+    std::ofstream out(file);
+    out << "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+    for (std::size_t i = 0; i <= model::kMaxMeshTriangles; ++i) out << "f 1 2 3\n";
+  }
+  EXPECT_EQ(message(file), file.string() + ": has 1000001 triangles, more than the 1000000 a mesh may have");
+  std::filesystem::remove(file);
 }
