@@ -3,13 +3,12 @@
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
-#include <fstream>
 #include <functional>
 #include <map>
 #include <mutex>
-#include <sstream>
 
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 
 namespace panelsim::model {
 
@@ -59,9 +58,15 @@ double ArmModel::movingMass() const {
 
 namespace {
 
-// urdfdom reports its reasons through console_bridge; collect them for the error message.
+// urdfdom reports its reasons through console_bridge; collect them for the error message. The
+// handler is installed for its own lifetime, so that nothing urdfdom throws leaves
+// console_bridge pointing at a handler that is gone.
 class CaptureHandler : public console_bridge::OutputHandler {
  public:
+  CaptureHandler() { console_bridge::useOutputHandler(this); }
+  ~CaptureHandler() override { console_bridge::restorePreviousOutputHandler(); }
+  CaptureHandler(const CaptureHandler&) = delete;
+  CaptureHandler& operator=(const CaptureHandler&) = delete;
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
     if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN && !text.empty()) messages.push_back(text);
   }
@@ -110,10 +115,7 @@ void addGeometry(const urdf::GeometrySharedPtr& geometry, const urdf::Pose& orig
 ArmModel loadArmModel(const std::filesystem::path& urdfPath, const std::string& baseName, const std::string& tipName,
                       MeshPolicy policy) {
   const std::string file = urdfPath.string();
-  std::ifstream in(urdfPath);
-  if (!in) throw core::InputError({file, 0}, "", "cannot open the URDF file");
-  std::stringstream text;
-  text << in.rdbuf();
+  const std::string text = core::readInputFile(urdfPath, core::kMaxUrdfBytes, "a URDF file");
 
   urdf::ModelInterfaceSharedPtr urdf;
   {
@@ -121,9 +123,7 @@ ArmModel loadArmModel(const std::filesystem::path& urdfPath, const std::string& 
     static std::mutex parseMutex;
     std::lock_guard<std::mutex> lock(parseMutex);
     CaptureHandler capture;
-    console_bridge::useOutputHandler(&capture);
-    urdf = urdf::parseURDF(text.str());
-    console_bridge::restorePreviousOutputHandler();
+    urdf = urdf::parseURDF(text);
     if (!urdf) {
       std::string why = capture.messages.empty() ? "not a valid URDF" : capture.messages.back();
       for (auto& ch : why)

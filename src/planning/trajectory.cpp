@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 
 namespace panelsim::planning {
 namespace {
@@ -34,6 +35,7 @@ std::string jointList(const model::ArmModel& arm) {
 
 Trajectory readTrajectory(const std::filesystem::path& file, const model::ArmModel& arm, double jaw) {
   const std::string name = file.string();
+  core::checkInputFile(file, core::kMaxTrajectoryBytes, "a trajectory file");
   std::ifstream in(file);
   if (!in) throw core::InputError({name, 0}, "", "cannot open the trajectory file");
   Trajectory t;

@@ -121,5 +121,15 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(Check, AMissingTrajectoryFileIsBadInput) {
   const RunResult r = runPanelsim("check --trajectory /nonexistent/t.csv");
   EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_NE(r.output.find("panelsim: /nonexistent/t.csv: cannot open the trajectory file"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("panelsim: /nonexistent/t.csv: no such file"), std::string::npos) << r.output;
+}
+
+TEST(Check, ATrajectoryPastTheSizeLimitIsRefusedBeforeItIsRead) {
+  const auto file = scratchDir("check_huge") / "huge.csv";
+  writeFile(file, "time,Slew,Shoulder,Elbow,JawRotate\n");
+  std::filesystem::resize_file(file, 2ull << 30);  // sparse: nothing is written
+  const RunResult r = runPanelsim("check --trajectory " + file.string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("panelsim: " + file.string() + ": is 2 GiB, more than the 64 MiB a trajectory file may have"), std::string::npos) << r.output;
+  std::filesystem::remove(file);
 }

@@ -63,6 +63,19 @@ TEST(ArmModel, ErrorsNameTheFileAndTheReason) {
   EXPECT_NE(loadError(kTwoBranches, "tip", "base").find("not a chain"), std::string::npos);
 }
 
+TEST(ArmModel, AURDFPastTheSizeLimitIsRefusedBeforeItIsRead) {
+  const auto path = std::filesystem::temp_directory_path() / "panelsim_arm_model_huge.urdf";
+  std::ofstream(path) << kTwoBranches;
+  std::filesystem::resize_file(path, 2ull << 30);  // sparse: nothing is written
+  try {
+    model::loadArmModel(path, "base", "tip");
+    ADD_FAILURE() << "loaded a 2 GiB URDF";
+  } catch (const core::InputError& e) {
+    EXPECT_EQ(std::string(e.what()), path.string() + ": is 2 GiB, more than the 16 MiB a URDF file may have");
+  }
+  std::filesystem::remove(path);
+}
+
 TEST(ArmModel, MissingMeshesAreWarningsForKinematicsOnly) {
   const auto path = std::filesystem::temp_directory_path() / "panelsim_missing_mesh.urdf";
   std::ofstream(path) << R"(<robot name="m"><link name="base"/>
