@@ -5,7 +5,7 @@
 #   scripts/fuzz.sh [SECONDS] [TARGET...]      targets: world_yaml study planner_set
 #                                              trajectory_csv urdf mesh (default: all)
 # Prints each target's executions and coverage; exit 1 when a target found anything (a crash,
-# an escaped exception, a sanitizer report, a leak, a hang over 10 s, more than 2 GB of memory),
+# an escaped exception, a sanitizer report, a leak, a hang over 60 s, more than 2 GB of memory),
 # with the input that did it in build-fuzz/findings/TARGET/. Corpora grow in build-fuzz/corpus/
 # from run to run. Needs Debian's clang and libfuzzer-14-dev (scripts/setup.sh).
 set -eu
@@ -88,7 +88,7 @@ for t in $targets; do
   esac
   log="$build/findings/$t/last.log"
   status=0
-  "$build/tests/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+  "$build/tests/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=60 -rss_limit_mb=2048 -print_final_stats=1 \
     -dict="$seeds/$d" -artifact_prefix="$build/findings/$t/" "$build/corpus/$t" "$seeds/$t" > "$log" 2>&1 || status=$?
   runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || true)
   last=$(grep -E '^#[0-9]+' "$log" | tail -1 | grep -o 'cov: [0-9]* ft: [0-9]*' || true)

@@ -27,6 +27,7 @@ fs::path makeScratch() {
   fs::create_directory_symlink(sourceDir() / "meshes", dir / "meshes");
   linkEntries(sourceDir() / "planners", dir / "planners");
   fs::create_directories(dir / "results" / "fuzz");
+  fs::create_directories(dir / "no_meshes" / "worlds" / "robots");
   return dir;
 }
 

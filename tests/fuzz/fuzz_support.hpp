@@ -18,8 +18,9 @@ namespace panelsim::fuzz {
 inline std::filesystem::path sourceDir() { return PANELSIM_SOURCE_DIR; }
 
 // A scratch folder of this process laid out like the source tree (worlds/, worlds/robots/,
-// meshes/, planners/, results/fuzz/), with the shipped files linked in, so that the relative
-// paths an input names resolve as they do for the shipped files.
+// meshes/, planners/, results/fuzz/; and no_meshes/worlds/robots/, where ../../meshes is absent),
+// with the shipped files linked in, so that the relative paths an input names resolve as they
+// do for the shipped files.
 const std::filesystem::path& scratch();
 
 // Writes the input to scratch()/relative and returns that path.
