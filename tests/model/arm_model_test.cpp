@@ -61,6 +61,11 @@ TEST(ArmModel, ErrorsNameTheFileAndTheReason) {
   EXPECT_NE(loadError(kTwoBranches).find("not a serial chain"), std::string::npos);
   EXPECT_NE(loadError(kTwoBranches, "base", "nowhere").find("no link named 'nowhere'"), std::string::npos);
   EXPECT_NE(loadError(kTwoBranches, "tip", "base").find("not a chain"), std::string::npos);
+  // Found by fuzz_urdf: urdfdom gives up part-way (and leaks what it made, tests/sanitizers/lsan.supp).
+  EXPECT_NE(loadError(R"(<robot name="x"><link name="base"><inertial><mass value="1"/>
+    <inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="." izz="1"/></inertial></link></robot>)")
+                .find("URDF does not parse"),
+            std::string::npos);
 }
 
 TEST(ArmModel, AURDFPastTheSizeLimitIsRefusedBeforeItIsRead) {
