@@ -2,7 +2,9 @@
 
 #include <unistd.h>
 
+#include <cstdlib>
 #include <fstream>
+#include <system_error>
 
 namespace panelsim::fuzz {
 namespace {
@@ -35,6 +37,12 @@ fs::path makeScratch() {
 
 const fs::path& scratch() {
   static const fs::path dir = makeScratch();
+  // Gone when the fuzzer exits normally; kept after a crash, beside the finding.
+  static const bool cleanup = std::atexit([] {
+    std::error_code ignored;
+    fs::remove_all(scratch(), ignored);
+  }) == 0;
+  (void)cleanup;
   return dir;
 }
 
