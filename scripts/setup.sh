@@ -12,7 +12,9 @@ PACKAGES="cmake g++ make ccache pkg-config
   libompl-dev libfcl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev libode-dev ompl-demos
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-matplotlib
-  chromium"
+  chromium
+  clang libclang-rt-14-dev libfuzzer-14-dev
+  slurm-wlm munge"
 missing=""
 for p in $PACKAGES; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"

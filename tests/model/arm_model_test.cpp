@@ -61,6 +61,24 @@ TEST(ArmModel, ErrorsNameTheFileAndTheReason) {
   EXPECT_NE(loadError(kTwoBranches).find("not a serial chain"), std::string::npos);
   EXPECT_NE(loadError(kTwoBranches, "base", "nowhere").find("no link named 'nowhere'"), std::string::npos);
   EXPECT_NE(loadError(kTwoBranches, "tip", "base").find("not a chain"), std::string::npos);
+  // Found by fuzz_urdf: urdfdom gives up part-way (and leaks what it made, tests/sanitizers/lsan.supp).
+  EXPECT_NE(loadError(R"(<robot name="x"><link name="base"><inertial><mass value="1"/>
+    <inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="." izz="1"/></inertial></link></robot>)")
+                .find("URDF does not parse"),
+            std::string::npos);
+}
+
+TEST(ArmModel, AURDFPastTheSizeLimitIsRefusedBeforeItIsRead) {
+  const auto path = std::filesystem::temp_directory_path() / "panelsim_arm_model_huge.urdf";
+  std::ofstream(path) << kTwoBranches;
+  std::filesystem::resize_file(path, 2ull << 30);  // sparse: nothing is written
+  try {
+    model::loadArmModel(path, "base", "tip");
+    ADD_FAILURE() << "loaded a 2 GiB URDF";
+  } catch (const core::InputError& e) {
+    EXPECT_EQ(std::string(e.what()), path.string() + ": is 2 GiB, more than the 16 MiB a URDF file may have");
+  }
+  std::filesystem::remove(path);
 }
 
 TEST(ArmModel, MissingMeshesAreWarningsForKinematicsOnly) {
