@@ -2,7 +2,7 @@
 """Plots of a study folder (summary.json and trials.csv), written beside them:
 success and end-effector error against each factor (with its Wilson 95% band; one curve per
 setting of the visual kinematic controller when the study varies it), histograms of the
-end-effector errors, and the controller on against off.
+end-effector errors, the controller on against off, and the factor ranking (ranking.png).
 Run by `panelsim study` and `panelsim report`; needs Debian's python3-matplotlib."""
 import csv
 import json
@@ -124,6 +124,56 @@ def plot_factor(folder, summary, key, factor, written):
         plt.close(fig)
 
 
+def plot_ranking(folder, summary, written):
+    """The ranked effects with their 95% intervals: per task, success (log-odds) and target
+    error (mm), the strongest factor on top; hollow markers for separated effects, arrows for
+    bounds the data do not set."""
+    ranking = summary.get("ranking")
+    if not ranking:
+        return
+    grid = [[(r, "success", "log-odds of success") for r in ranking["success"]],
+            [(r, "target error", "target error (mm)") for r in ranking["target_error_mm"]]]
+    if not any(r["factors"] for row in grid for r, _, _ in row):
+        return
+    rows = max(sum(len(f["effects"]) for f in r["factors"]) for row in grid for r, _, _ in row)
+    columns = max(len(row) for row in grid)
+    fig, axes = plt.subplots(2, columns, figsize=(6.5 * columns, 2 * (0.8 + 0.3 * rows)), squeeze=False)
+    for ax, (r, what, unit) in [(axes[i][j], panel) for i, row in enumerate(grid) for j, panel in enumerate(row)]:
+        if not r["factors"]:
+            ax.set_axis_off()
+            ax.set_title("%s: %s: %s" % (r["task"], what, r.get("note", "no ranking")), fontsize=8)
+            continue
+        labels, y = [], 0
+        for rank, f in enumerate(r["factors"]):
+            for e in f["effects"]:
+                if e["estimate"] is None:
+                    continue
+                label = f["factor"] + ("" if f["numeric"] else ": %s vs %s" % (e["level"], f["reference"]))
+                labels.append(label)
+                low, high = e["ci95"]
+                finite = [v for v in (low, high, e["estimate"]) if v is not None]
+                lo = low if low is not None else min(finite) - 3
+                hi = high if high is not None else max(finite) + 3
+                colour = "C%d" % (rank % 10)
+                ax.plot([lo, hi], [y, y], color=colour, lw=2)
+                ax.plot([e["estimate"]], [y], "o", color=colour, mfc="white" if e["separated"] else colour)
+                if low is None:
+                    ax.annotate("", (lo, y), (lo + 1, y), arrowprops={"arrowstyle": "->", "color": colour})
+                if high is None:
+                    ax.annotate("", (hi, y), (hi - 1, y), arrowprops={"arrowstyle": "->", "color": colour})
+                y += 1
+        ax.axvline(0, color="grey", lw=1)
+        ax.set_yticks(range(len(labels)))
+        ax.set_yticklabels(labels, fontsize=7)
+        ax.invert_yaxis()
+        ax.set_xlabel(unit + ", 95% interval", fontsize=8)
+        ax.set_title("%s: %s (%d trials)" % (r["task"], what, r["trials"]), fontsize=9)
+        ax.grid(alpha=0.3, axis="x")
+    fig.suptitle("%s: factors ranked by effect (numeric: per 2 SD; levels: vs the reference; hollow: separated)" % summary["study"],
+                 fontsize=9)
+    save(fig, folder, "ranking.png", written)
+
+
 def main(folder):
     with open(os.path.join(folder, "summary.json")) as f:
         summary = json.load(f)
@@ -158,6 +208,7 @@ def main(folder):
         ax.set_title("visual kinematic controller on against off")
         ax.grid(alpha=0.3)
         save(fig, folder, "vkc_on_off.png", written)
+    plot_ranking(folder, summary, written)
     print("plots: " + ", ".join(written))
 
 

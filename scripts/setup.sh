@@ -8,7 +8,7 @@ PACKAGES="cmake g++ make ccache pkg-config
   libopencv-dev libopencv-contrib-dev
   libompl-dev libfcl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev libode-dev ompl-demos
   libgtest-dev libgmock-dev libbenchmark-dev
-  python3-matplotlib"
+  python3-matplotlib python3-numpy python3-pandas python3-statsmodels"
 missing=""
 for p in $PACKAGES; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"

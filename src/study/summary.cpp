@@ -12,7 +12,9 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "study/factor_value.hpp"
 #include "study/merge.hpp"
+#include "study/ranking_report.hpp"
 #include "study/statistics.hpp"
 #include "study/study_meta.hpp"
 #include "study/trial_row.hpp"
@@ -28,6 +30,9 @@ using Rows = std::vector<const Row*>;
 // claim is the controller on against off.
 const std::string kSplitFactor = "controller.visual_kinematic_controller";
 constexpr int kBins = 5;  // equal-width bins of a numeric factor
+
+// A factor drawn from a continuous distribution (study.json names each factor's distribution).
+bool numericDistribution(const std::string& d) { return d == "uniform" || d == "normal" || d == "truncated_normal"; }
 
 struct Table {
   std::vector<std::string> header;
@@ -104,17 +109,6 @@ json outcome(const Trials& trials, const Rows& rows) {
   return out;
 }
 
-// A factor value as a number ("0.5", "10deg" in radians), when it is one.
-std::optional<double> numberOf(const std::string& text) {
-  const char* begin = text.c_str();
-  char* end = nullptr;
-  const double v = std::strtod(begin, &end);
-  if (end == begin) return std::nullopt;
-  if (*end == '\0') return v;
-  if (std::string(end) == "deg") return v * M_PI / 180.0;
-  return std::nullopt;
-}
-
 // How a factor's values fall into the rows of its table: five bins of a numeric factor over the
 // range all trials took, or its values, in numeric order when they are numbers, else in the
 // order they first appear (the study file's, for a grid).
@@ -187,6 +181,32 @@ const std::regex& numberPattern() {
   return number;
 }
 
+// The factor ranking per task: success where the task ran, target error where it was measured.
+std::vector<Ranking> rankingsOf(const Trials& trials, const std::vector<std::pair<std::string, std::string>>& factors) {
+  std::vector<FactorColumn> columns;
+  for (const auto& [key, dist] : factors) {
+    if (dist == "fixed") continue;
+    FactorColumn c{key, numericDistribution(dist), {}};
+    for (const Row& row : trials.t.rows) c.values.push_back(row[trials.t.column(key)]);
+    columns.push_back(std::move(c));
+  }
+  std::vector<Ranking> out;
+  for (const Response response : {Response::Success, Response::TargetError})
+    for (const std::string& task : trials.tasks) {
+      std::vector<std::optional<double>> observed;
+      for (const Row& row : trials.t.rows) {
+        if (response == Response::Success) {
+          observed.push_back(trials.ran(row, task) ? std::optional<double>(trials.ok(row, task)) : std::nullopt);
+        } else {
+          const std::string& e = trials.at(row, task, "target_error_m");
+          observed.push_back(e.empty() ? std::nullopt : std::optional<double>(std::stod(e)));
+        }
+      }
+      out.push_back(rankFactors(task, response, columns, observed));
+    }
+  return out;
+}
+
 }  // namespace
 
 std::string reasonPattern(const std::string& reason) { return std::regex_replace(reason, numberPattern(), "#"); }
@@ -235,12 +255,11 @@ SummaryFiles writeSummary(const std::filesystem::path& dir) {
 
   // Per factor: levels or bins; and, when the study switches the controller, the same per
   // controller setting.
-  const auto isNumeric = [](const std::string& d) { return d == "uniform" || d == "normal" || d == "truncated_normal"; };
   std::optional<Grouping> split;
   for (const auto& [key, dist] : meta.factors)
-    if (key == kSplitFactor && !isNumeric(dist)) split.emplace(t, key, false);
+    if (key == kSplitFactor && !numericDistribution(dist)) split.emplace(t, key, false);
   for (const auto& [key, dist] : meta.factors) {
-    const Grouping grouping(t, key, isNumeric(dist));
+    const Grouping grouping(t, key, numericDistribution(dist));
     s["factors"][key] = {{"distribution", dist}, {"levels", grouping.levels(trials, all)}};
     if (!split || key == kSplitFactor) continue;
     json by = json::array();
@@ -275,6 +294,9 @@ SummaryFiles writeSummary(const std::filesystem::path& dir) {
   for (const auto& [what, reasons] : ranked)
     s["failures"].push_back({{"task", std::get<0>(what)}, {"phase", std::get<1>(what)}, {"reason", joinReasons(reasons)}, {"count", reasons.size()}});
 
+  const std::vector<Ranking> rankings = rankingsOf(trials, meta.factors);
+  s["ranking"] = rankingJson(rankings);
+
   SummaryFiles files{dir / "summary.json", dir / "summary.md", static_cast<int>(t.rows.size())};
   std::ofstream(files.json) << s.dump(2) << "\n";
 
@@ -295,6 +317,7 @@ SummaryFiles writeSummary(const std::filesystem::path& dir) {
     if (dist == "fixed" && !s["factors"][key]["levels"].empty())
       fixed += (fixed.empty() ? "" : ", ") + key + " = " + s["factors"][key]["levels"][0]["level"].get<std::string>();
   if (!fixed.empty()) md << "\nFixed for every trial: " << fixed << ".\n";
+  md << rankingMarkdown(rankings);
   for (const auto& [key, dist] : meta.factors) {
     if (dist == "fixed") continue;  // one level: the overall rates
     const json& factor = s["factors"][key];
