@@ -26,14 +26,14 @@ struct Child {
   pid_t pid = -1;
   int pipe = -1;
   std::uint64_t index = 0;
+  Sample sample;
   std::string output;
   Clock::time_point started;
 };
 
 // The child's whole life: load the world with this trial's factors, run it, write one CSV row.
-[[noreturn]] void runChild(const StudySpec& spec, std::uint64_t index, const std::filesystem::path& dataDir, const TrialFunction& trial,
-                           int pipe) {
-  const Sample sample = sampleFactors(spec, index);
+[[noreturn]] void runChild(const StudySpec& spec, std::uint64_t index, const Sample& sample, const std::filesystem::path& dataDir,
+                           const TrialFunction& trial, int pipe) {
   const std::uint64_t seed = trialSeed(spec.seed, index);
   TrialRow row;
   try {
@@ -59,11 +59,11 @@ struct Child {
 }
 
 // The row of a child that died without writing one.
-std::string crashedRow(const StudySpec& spec, std::uint64_t index, int status) {
+std::string crashedRow(const StudySpec& spec, std::uint64_t index, const Sample& sample, int status) {
   TrialRow row;
   row.index = index;
   row.seed = trialSeed(spec.seed, index);
-  row.factors = sampleFactors(spec, index).values;
+  row.factors = sample.values;
   row.status = TrialStatus::Crashed;
   row.error = WIFSIGNALED(status) ? std::string("killed by signal ") + std::to_string(WTERMSIG(status)) + " (" + strsignal(WTERMSIG(status)) + ")"
                                   : "exited with status " + std::to_string(WEXITSTATUS(status)) + " without a result";
@@ -148,40 +148,46 @@ std::vector<std::uint64_t> finishedIndices(const std::filesystem::path& trialsCs
   return out;
 }
 
+std::vector<std::uint64_t> openTrials(const StudySpec& spec, const StudyMeta& meta, const std::filesystem::path& out, bool resume) {
+  std::filesystem::create_directories(out);
+  const std::filesystem::path csv = out / "trials.csv";
+  if (std::filesystem::exists(csv)) {
+    if (!resume) throw core::InputError({csv.string(), 0}, "", "exists already: add --resume to go on with it, or choose another --out");
+    checkSameStudy(readMeta(out / "study.json"), meta, out);
+    return finishedIndices(csv);
+  }
+  writeMeta(out / "study.json", meta);
+  std::string header;
+  for (const auto& h : csvHeader(spec)) header += (header.empty() ? "" : ",") + h;
+  std::ofstream(csv) << header << "\n";
+  return {};
+}
+
 RunSummary runStudy(const StudySpec& spec, const RunOptions& options, const std::filesystem::path& dataDir, const TrialFunction& trial) {
   if (options.shardCount < 1 || options.shard < 1 || options.shard > options.shardCount) {
     throw core::InputError({}, "--shard", "must be K/N with 1 <= K <= N");
   }
   if (options.threads < 1) throw core::InputError({}, "--threads", "must be at least 1");
   const int trials = options.trials >= 0 ? options.trials : spec.trials;
-  std::filesystem::create_directories(options.out);
-  const std::filesystem::path csv = options.out / "trials.csv";
-  const StudyMeta meta = metaOf(spec, trials, options.shard, options.shardCount);
-
-  std::set<std::uint64_t> done;
-  if (std::filesystem::exists(csv)) {
-    if (!options.resume) {
-      throw core::InputError({csv.string(), 0}, "", "exists already: add --resume to go on with it, or choose another --out");
-    }
-    checkSameStudy(readMeta(options.out / "study.json"), meta, options.out);
-    for (const auto i : finishedIndices(csv)) done.insert(i);
-  } else {
-    writeMeta(options.out / "study.json", meta);
-    std::string header;
-    for (const auto& h : csvHeader(spec)) header += (header.empty() ? "" : ",") + h;
-    std::ofstream(csv) << header << "\n";
-  }
-
+  const std::vector<std::uint64_t> finished = openTrials(spec, metaOf(spec, trials, options.shard, options.shardCount), options.out, options.resume);
+  const std::set<std::uint64_t> done(finished.begin(), finished.end());
   std::vector<std::uint64_t> pending;
   for (int i = 0; i < trials; ++i) {
     if (i % options.shardCount != options.shard - 1) continue;
     if (!done.count(static_cast<std::uint64_t>(i))) pending.push_back(static_cast<std::uint64_t>(i));
   }
-  RunSummary summary;
+  RunSummary summary = runTrials(spec, pending, [&spec](std::uint64_t i) { return sampleFactors(spec, i); }, options, dataDir, trial);
   summary.skipped = static_cast<int>(done.size());
+  return summary;
+}
+
+RunSummary runTrials(const StudySpec& spec, const std::vector<std::uint64_t>& pending, const SampleFunction& sample,
+                     const RunOptions& options, const std::filesystem::path& dataDir, const TrialFunction& trial) {
+  if (options.threads < 1) throw core::InputError({}, "--threads", "must be at least 1");
+  const std::filesystem::path csv = options.out / "trials.csv";
+  RunSummary summary;
   Progress progress(options.progress, static_cast<int>(pending.size()));
   progress.update(0, 0);
-
   const int fd = ::open(csv.c_str(), O_WRONLY | O_APPEND);
   if (fd < 0) throw core::InputError({csv.string(), 0}, "", std::string("cannot append: ") + std::strerror(errno));
   const auto append = [&](const std::string& line) {
@@ -194,6 +200,9 @@ RunSummary runStudy(const StudySpec& spec, const RunOptions& options, const std:
     ::fsync(fd);
   };
 
+  // Each trial's factors are drawn here, before the fork, so that a crashed trial's row has them.
+  std::vector<Sample> samples;
+  for (const std::uint64_t i : pending) samples.push_back(sample(i));
   std::size_t next = 0;
   std::vector<Child> running;
   std::fflush(nullptr);  // nothing buffered may be written twice by the children
@@ -206,10 +215,10 @@ RunSummary runStudy(const StudySpec& spec, const RunOptions& options, const std:
       if (pid == 0) {
         ::close(fds[0]);
         ::close(fd);
-        runChild(spec, pending[next], dataDir, trial, fds[1]);
+        runChild(spec, pending[next], samples[next], dataDir, trial, fds[1]);
       }
       ::close(fds[1]);
-      running.push_back({pid, fds[0], pending[next], "", Clock::now()});
+      running.push_back({pid, fds[0], pending[next], samples[next], "", Clock::now()});
       ++next;
     }
     std::vector<pollfd> polls;
@@ -233,7 +242,7 @@ RunSummary runStudy(const StudySpec& spec, const RunOptions& options, const std:
       ::close(c.pipe);
       const double wall = std::chrono::duration<double>(Clock::now() - c.started).count();
       const bool complete = !c.output.empty() && c.output.back() == '\n';
-      const std::string line = complete ? c.output : crashedRow(spec, c.index, status);
+      const std::string line = complete ? c.output : crashedRow(spec, c.index, c.sample, status);
       const TrialRow row = parseRow(spec, line);
       append(withWallTime(line, wall));
       ++summary.ran;

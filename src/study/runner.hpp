@@ -13,6 +13,8 @@
 #include <vector>
 
 #include "mission/trial_result.hpp"
+#include "study/sampling.hpp"
+#include "study/study_meta.hpp"
 #include "study/study_spec.hpp"
 
 namespace panelsim::study {
@@ -42,6 +44,20 @@ struct RunSummary {
 // different study, a bad shard).
 RunSummary runStudy(const StudySpec& spec, const RunOptions& options, const std::filesystem::path& dataDir,
                     const TrialFunction& trial);
+
+// The two halves of runStudy, for runs that choose their trials as they go (`panelsim edge`).
+// openTrials starts OUT/trials.csv (its header, and study.json from `meta`) or, resuming, checks
+// study.json against `meta` and returns the indices already there; an existing trials.csv
+// without `resume` is an InputError.
+std::vector<std::uint64_t> openTrials(const StudySpec& spec, const StudyMeta& meta, const std::filesystem::path& out, bool resume);
+
+// The factors of trial `index`: sampleFactors(spec, index) for a study.
+using SampleFunction = std::function<Sample(std::uint64_t index)>;
+
+// Runs the given trials, options.threads at a time, each in a process of its own, appending each
+// row to options.out/trials.csv as it ends; then rewrites the file in index order.
+RunSummary runTrials(const StudySpec& spec, const std::vector<std::uint64_t>& indices, const SampleFunction& sample,
+                     const RunOptions& options, const std::filesystem::path& dataDir, const TrialFunction& trial);
 
 // The indices of trials.csv's complete rows; a partly written last line (a study killed while
 // writing) is cut off the file.

@@ -1,0 +1,162 @@
+#include "study/crossing.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "study/logistic.hpp"
+
+namespace panelsim::study {
+namespace {
+
+// Slopes in units of the window's half-width: a step rises over a millionth of it.
+constexpr double kSlopeLimit = 1e6;
+constexpr int kScanPoints = 601;
+
+double softplus(double eta) { return eta > 0 ? eta + std::log1p(std::exp(-eta)) : std::log1p(std::exp(eta)); }
+
+// The data in window units u = (x − centre) / half.
+struct Scaled {
+  std::vector<TrialGroup> groups;  // x in window units
+  double centre, half, logit;
+  double sign;  // of the slope: −1 falling, +1 rising
+
+  Scaled(const std::vector<TrialGroup>& trials, double level, Direction direction, double windowLow, double windowHigh)
+      : groups(trials), centre(0.5 * (windowLow + windowHigh)), half(0.5 * (windowHigh - windowLow)), logit(std::log(level / (1.0 - level))),
+        sign(direction == Direction::Falling ? -1.0 : 1.0) {
+    for (TrialGroup& g : groups) g.x = (g.x - centre) / half;
+  }
+  double logLikelihood(double u, double t) const {
+    double l = 0.0;
+    for (const TrialGroup& g : groups) {
+      const double eta = logit + sign * t * (g.x - u);
+      l -= g.successes * softplus(-eta) + (g.trials - g.successes) * softplus(eta);
+    }
+    return l;
+  }
+  double slopeDerivative(double u, double t) const {  // d l / d t
+    double d = 0.0;
+    for (const TrialGroup& g : groups) {
+      const double eta = logit + sign * t * (g.x - u);
+      const double p = 1.0 / (1.0 + std::exp(-eta));
+      d += sign * (g.successes - g.trials * p) * (g.x - u);
+    }
+    return d;
+  }
+  // The best curve through (u, level): maximises the log-likelihood, concave in the slope
+  // magnitude t ≥ 0. Returns (log-likelihood, t).
+  std::pair<double, double> profile(double u) const {
+    if (slopeDerivative(u, 0.0) <= 0.0) return {logLikelihood(u, 0.0), 0.0};
+    // Doubling while the likelihood still rises; a derivative of exactly zero is saturation (every
+    // trial's probability rounds to 0 or 1: the step's limit), not a maximum.
+    double inside = 0.0, t = 1.0;
+    while (t < kSlopeLimit && slopeDerivative(u, t) >= 0.0) {
+      inside = t;
+      t *= 2.0;
+    }
+    if (t >= kSlopeLimit) return {logLikelihood(u, kSlopeLimit), kSlopeLimit};  // the step's limit
+    double outside = t;
+    for (int i = 0; i < 60 && outside - inside > 1e-12 * outside; ++i) {
+      const double mid = 0.5 * (inside + outside);
+      (slopeDerivative(u, mid) > 0.0 ? inside : outside) = mid;
+    }
+    const double best = 0.5 * (inside + outside);
+    return {logLikelihood(u, best), best};
+  }
+};
+
+}  // namespace
+
+double Crossing::width() const { return lowOpen || highOpen ? std::numeric_limits<double>::infinity() : high - low; }
+
+double crossingCurve(double level, double estimate, double slope, double x) {
+  const double eta = std::log(level / (1.0 - level)) + slope * (x - estimate);
+  return 1.0 / (1.0 + std::exp(-eta));
+}
+
+double profileLogLikelihood(const std::vector<TrialGroup>& trials, double level, Direction direction, double x, double windowLow,
+                            double windowHigh) {
+  const Scaled s(trials, level, direction, windowLow, windowHigh);
+  return s.profile((x - s.centre) / s.half).first;
+}
+
+Crossing fitCrossing(const std::vector<TrialGroup>& trials, double level, Direction direction, double windowLow, double windowHigh) {
+  const Scaled s(trials, level, direction, windowLow, windowHigh);
+  // Candidates for x*: a fine scan of the window, every trial's value and the midpoints between
+  // neighbouring values (where a step's best place lies).
+  std::vector<double> u;
+  for (int i = 0; i < kScanPoints; ++i) u.push_back(-1.0 + 2.0 * i / (kScanPoints - 1));
+  std::vector<double> values;
+  for (const TrialGroup& g : s.groups)
+    if (g.x > -1.0 && g.x < 1.0) values.push_back(g.x);
+  std::sort(values.begin(), values.end());
+  values.erase(std::unique(values.begin(), values.end()), values.end());
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    u.push_back(values[i]);
+    if (i + 1 < values.size()) u.push_back(0.5 * (values[i] + values[i + 1]));
+  }
+  std::sort(u.begin(), u.end());
+  u.erase(std::unique(u.begin(), u.end()), u.end());
+  std::vector<double> l(u.size());
+  for (std::size_t i = 0; i < u.size(); ++i) l[i] = s.profile(u[i]).first;
+
+  const auto best = static_cast<std::size_t>(std::max_element(l.begin(), l.end()) - l.begin());
+  double top = l[best], centre = u[best];
+  // A flat top (a step anywhere in a gap): the middle of the gap, which reaches to the candidates
+  // either side (the trials bounding it). A rounded one: refined by golden section.
+  std::size_t first = best, last = best;
+  while (first > 0 && l[first - 1] >= top - 1e-9) --first;
+  while (last + 1 < u.size() && l[last + 1] >= top - 1e-9) ++last;
+  if (first != last) {
+    centre = 0.5 * (u[first > 0 ? first - 1 : first] + u[last + 1 < u.size() ? last + 1 : last]);
+    top = std::max(top, s.profile(centre).first);
+  } else if (best > 0 && best + 1 < u.size()) {
+    const double ratio = 0.5 * (std::sqrt(5.0) - 1.0);
+    double a = u[best - 1], b = u[best + 1];
+    for (int i = 0; i < 80 && b - a > 1e-12; ++i) {
+      const double c = b - ratio * (b - a), d = a + ratio * (b - a);
+      if (s.profile(c).first > s.profile(d).first) b = d;
+      else a = c;
+    }
+    const double refined = 0.5 * (a + b), lr = s.profile(refined).first;
+    if (lr > top) {
+      top = lr;
+      centre = refined;
+    }
+  }
+
+  Crossing out;
+  out.logLikelihood = top;
+  const double t = s.profile(centre).second;
+  out.step = t >= kSlopeLimit;
+  out.slope = s.sign * t / s.half;
+  out.estimate = s.centre + s.half * centre;
+  const auto deviance = [&](double at) { return 2.0 * (top - s.profile(at).first); };
+  // Each bound: walk out over the candidates to the first beyond χ², then bisect.
+  for (const int side : {-1, 1}) {
+    double inside = centre, outside = NAN;
+    for (std::size_t k = 0; k < u.size(); ++k) {
+      const std::size_t i = side < 0 ? u.size() - 1 - k : k;
+      if ((side < 0 && u[i] >= centre) || (side > 0 && u[i] <= centre)) continue;
+      if (deviance(u[i]) > kChiSquare95) {
+        outside = u[i];
+        break;
+      }
+      inside = u[i];
+    }
+    const bool open = std::isnan(outside);
+    double bound = side < 0 ? -1.0 : 1.0;
+    if (!open) {
+      for (int i = 0; i < 60 && std::abs(outside - inside) > 1e-10; ++i) {
+        const double mid = 0.5 * (inside + outside);
+        (deviance(mid) > kChiSquare95 ? outside : inside) = mid;
+      }
+      bound = 0.5 * (inside + outside);
+    }
+    (side < 0 ? out.low : out.high) = s.centre + s.half * bound;
+    (side < 0 ? out.lowOpen : out.highOpen) = open;
+  }
+  return out;
+}
+
+}  // namespace panelsim::study

@@ -1,0 +1,47 @@
+#pragma once
+// Where a task's success, falling (or rising) with one factor, crosses a level: the value x* at
+// which a logistic curve P(x) = 1 / (1 + exp(−(L + b (x − x*)))), L = logit(level), passes the
+// level, with its 95% profile likelihood interval: the x* whose best curve (over the slope b, of
+// the given sign) is within χ²₁(0.95) / 2 of the best of all in log-likelihood.
+//
+// Unpenalised on purpose, unlike the ranking: trials that do not overlap (every success below
+// every failure, as a sharp physical limit gives) make the best curve a step anywhere in the gap
+// between the last success and the first failure, and the profile likelihood then says just that
+// (the interval holds the gap, plus how far the evidence for "success ≥ level" reaches). Firth's
+// penalty would keep the slope finite and pull the crossing of a high level into the successes.
+#include <vector>
+
+namespace panelsim::study {
+
+// Trials at one value of the factor.
+struct TrialGroup {
+  double x = 0.0;
+  int trials = 0;
+  int successes = 0;
+};
+
+enum class Direction { Falling, Rising };  // success as the factor grows
+
+struct Crossing {
+  double estimate = 0.0;       // x*; the middle of the gap when the best curve is a step
+  double low = 0.0, high = 0.0;  // 95% profile likelihood interval
+  bool lowOpen = false, highOpen = false;  // no bound within the window searched
+  double slope = 0.0;          // b of the best curve, per unit of x (signed; ±slopeLimit for a step)
+  bool step = false;           // the trials do not overlap: the best curve is a step
+  double logLikelihood = 0.0;  // of the best curve
+  double width() const;        // high − low; +∞ when open
+};
+
+// The window is where x* is looked for (and an interval reaching past it is open); a step's slope
+// is capped so that the curve rises over a millionth of the window.
+Crossing fitCrossing(const std::vector<TrialGroup>& trials, double level, Direction direction, double windowLow, double windowHigh);
+
+// The log-likelihood of the best curve through (x, level): 2 (Crossing::logLikelihood − this) is
+// the profile deviance at x, which the sequential design weighs candidate places by.
+double profileLogLikelihood(const std::vector<TrialGroup>& trials, double level, Direction direction, double x, double windowLow,
+                            double windowHigh);
+
+// Success probability of the curve through (x*, level) with slope b at x.
+double crossingCurve(double level, double estimate, double slope, double x);
+
+}  // namespace panelsim::study

@@ -1,0 +1,57 @@
+#include "study/edge_design.hpp"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+
+using namespace panelsim;
+
+namespace {
+
+double smooth(double x) { return 1.0 / (1.0 + std::exp(-(2.7 - 6.0 * x))); }
+const double kSmoothCrossing = (2.7 - std::log(9.0)) / 6.0;
+double sharp(double x) { return x < 0.62 ? 1.0 : 0.0; }
+
+}  // namespace
+
+TEST(EdgeDesign, TheFirstBatchIsSpreadOverTheRangeAndLaterOnesFollowTheInterval) {
+  study::EdgeDesign d{0.0, 1.0, 0.9, 6};
+  const std::vector<double> jitter{0.5, 0.1, 0.9, 0.5, 0.5, 0.0};
+  const std::vector<double> first = study::placeBatch(d, {}, 0, jitter);
+  ASSERT_EQ(first.size(), 6u);
+  for (std::size_t k = 0; k < 6; ++k) EXPECT_NEAR(first[k], (k + jitter[k]) / 6.0, 1e-12);
+  // After a sharp limit at 0.62 is seen, the next batch lies around it.
+  std::vector<study::TrialGroup> seen;
+  for (const double x : first) seen.push_back({x, 1, x < 0.62 ? 1 : 0});
+  const study::Crossing c = study::estimateCrossing(d, seen);
+  const std::vector<double> next = study::placeBatch(d, seen, 6, jitter);
+  for (const double x : next) {
+    EXPECT_GE(x, std::max(0.0, c.low));
+    EXPECT_LE(x, std::min(1.0, c.high));
+  }
+  EXPECT_EQ(next, study::placeBatch(d, seen, 6, jitter)) << "a function of what it is given alone";
+}
+
+TEST(EdgeDesign, TheGridCyclesItsLevels) {
+  study::EdgeDesign d{0.0, 1.0, 0.9, 6, true, 6};
+  const std::vector<double> x = study::placeBatch(d, {}, 4, std::vector<double>(4, 0.3));
+  EXPECT_EQ(x, (std::vector<double>{0.8, 1.0, 0.0, 0.2}));
+}
+
+// Coverage of the 95% interval over seeded simulated runs of 36 trials: a smooth curve and a
+// sharp limit. A sharp limit is covered every time (the interval holds the gap).
+TEST(EdgeDesign, IntervalsCoverTheTruth) {
+  const study::EdgeDesign d{0.0, 1.0, 0.9, 6};
+  int smoothCovered = 0, sharpCovered = 0;
+  const int runs = 60;
+  for (int seed = 1; seed <= runs; ++seed) {
+    const study::Crossing a = study::simulateEdge(d, 36, smooth, static_cast<std::uint64_t>(seed));
+    smoothCovered += a.low <= kSmoothCrossing && kSmoothCrossing <= a.high;
+    const study::Crossing b = study::simulateEdge(d, 36, sharp, static_cast<std::uint64_t>(seed));
+    sharpCovered += b.low <= 0.62 && 0.62 <= b.high;
+  }
+  EXPECT_EQ(sharpCovered, runs);
+  // 95% nominal: 60 runs cover at least 52 times with probability 0.99 at a true 95%.
+  EXPECT_GE(smoothCovered, 52);
+}
