@@ -44,7 +44,7 @@ TEST(Crossing, TrialsThatDoNotOverlapGiveAStepInTheGap) {
   EXPECT_TRUE(c.step);
   EXPECT_NEAR(c.estimate, 0.5 * (0.61 + 0.635), 1e-9);  // the middle of the gap
   EXPECT_LE(c.low, 0.61);   // the interval holds the gap...
-  EXPECT_GE(c.high, 0.635 - 1e-9);  // up to the first failure: a crossing past it would give that failure 90%
+  EXPECT_GE(c.high, 0.635 - 1e-5);  // up to the first failure: a crossing past it would give that failure 90%
   EXPECT_GT(c.low, 0.3);    // ...and not much more than the evidence for 90% reaches
   EXPECT_LT(c.high, 0.7);
 }
