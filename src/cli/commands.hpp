@@ -13,6 +13,7 @@ void addInfoCommand(CLI::App& app);
 void addMergeCommand(CLI::App& app);
 void addRunCommand(CLI::App& app);
 void addStudyCommand(CLI::App& app);
+void addEdgeCommand(CLI::App& app);
 void addReportCommand(CLI::App& app);
 void addRenderCommand(CLI::App& app);
 void addPlanCommand(CLI::App& app);

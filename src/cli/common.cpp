@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/error.hpp"
+#include "mission/intervention.hpp"
 
 namespace panelsim::cli {
 
@@ -54,6 +55,14 @@ CLI::Option* addSeedOption(CLI::App* command, std::uint64_t& seed, const std::st
       },
       "", "seed");
   return command->add_option("--seed", seed, description)->check(wholeNumber);
+}
+
+study::TrialFunction interventionTrial() {
+  return [](std::shared_ptr<const model::World> world, const std::vector<model::Task>& tasks, std::uint64_t seed, double limit) {
+    mission::InterventionOptions options;
+    options.timeLimit = limit;
+    return mission::runIntervention(std::move(world), tasks, seed, options).result;
+  };
 }
 
 }  // namespace panelsim::cli

@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "model/world.hpp"
+#include "study/runner.hpp"
 
 namespace panelsim::cli {
 
@@ -31,5 +32,8 @@ std::vector<model::Task> tasksOf(const std::string& task);
 // `--seed N`: a whole number from 0 to 2^64 − 1, written in decimal. Anything else is bad input
 // (CLI11 on its own turns "-1" into 2^64 − 1, clamps numbers past the range and reads "" as 0).
 CLI::Option* addSeedOption(CLI::App* command, std::uint64_t& seed, const std::string& description);
+
+// The trial of `study` and `edge`: one intervention, as `panelsim run` does it.
+study::TrialFunction interventionTrial();
 
 }  // namespace panelsim::cli

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   panelsim::cli::addRunCommand(app);
   panelsim::cli::addInfoCommand(app);
   panelsim::cli::addStudyCommand(app);
+  panelsim::cli::addEdgeCommand(app);
   panelsim::cli::addMergeCommand(app);
   panelsim::cli::addReportCommand(app);
   panelsim::cli::addRenderCommand(app);

@@ -5,7 +5,6 @@
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
-#include "mission/intervention.hpp"
 #include "study/runner.hpp"
 #include "study/summary.hpp"
 
@@ -55,13 +54,7 @@ void addStudyCommand(CLI::App& app) {
     // The study file's folder; "." for a file named without one (`panelsim study study.yaml`).
     o.out = !a->out.empty() ? std::filesystem::path(a->out) : spec.file.has_parent_path() ? spec.file.parent_path() : ".";
     o.resume = a->resume;
-    const study::TrialFunction trial = [](std::shared_ptr<const model::World> world, const std::vector<model::Task>& tasks, std::uint64_t seed,
-                                          double limit) {
-      mission::InterventionOptions options;
-      options.timeLimit = limit;
-      return mission::runIntervention(std::move(world), tasks, seed, options).result;
-    };
-    const study::RunSummary s = study::runStudy(spec, o, dataDir(), trial);
+    const study::RunSummary s = study::runStudy(spec, o, dataDir(), interventionTrial());
     const study::SummaryFiles files = study::writeSummary(o.out);
     study::writePlots(o.out, dataDir());
     std::printf("%s: ran %d trials (%d not successful), skipped %d already done; %d in all\n  %s\n  %s\n", spec.name.c_str(), s.ran, s.failed,

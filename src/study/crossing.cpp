@@ -11,7 +11,7 @@ namespace {
 
 // Slopes in units of the window's half-width: a step rises over a millionth of it.
 constexpr double kSlopeLimit = 1e6;
-constexpr int kScanPoints = 601;
+constexpr int kScanPoints = 241;
 
 double softplus(double eta) { return eta > 0 ? eta + std::log1p(std::exp(-eta)) : std::log1p(std::exp(eta)); }
 
@@ -34,34 +34,40 @@ struct Scaled {
     }
     return l;
   }
-  double slopeDerivative(double u, double t) const {  // d l / d t
-    double d = 0.0;
+  // d l / d t and d² l / d t².
+  std::pair<double, double> slopeDerivatives(double u, double t) const {
+    double d = 0.0, dd = 0.0;
     for (const TrialGroup& g : groups) {
       const double eta = logit + sign * t * (g.x - u);
       const double p = 1.0 / (1.0 + std::exp(-eta));
       d += sign * (g.successes - g.trials * p) * (g.x - u);
+      dd -= g.trials * p * (1.0 - p) * (g.x - u) * (g.x - u);
     }
-    return d;
+    return {d, dd};
   }
   // The best curve through (u, level): maximises the log-likelihood, concave in the slope
-  // magnitude t ≥ 0. Returns (log-likelihood, t).
+  // magnitude t ≥ 0, by Newton's method kept inside a bracket. A derivative of exactly zero is
+  // saturation (every trial's probability rounds to 0 or 1: a step), not a maximum, so the bracket
+  // grows on through it up to the step's limit. Returns (log-likelihood, t).
   std::pair<double, double> profile(double u) const {
-    if (slopeDerivative(u, 0.0) <= 0.0) return {logLikelihood(u, 0.0), 0.0};
-    // Doubling while the likelihood still rises; a derivative of exactly zero is saturation (every
-    // trial's probability rounds to 0 or 1: the step's limit), not a maximum.
-    double inside = 0.0, t = 1.0;
-    while (t < kSlopeLimit && slopeDerivative(u, t) >= 0.0) {
-      inside = t;
-      t *= 2.0;
+    if (slopeDerivatives(u, 0.0).first <= 0.0) return {logLikelihood(u, 0.0), 0.0};
+    double below = 0.0, above = INFINITY, t = 1.0;
+    for (int i = 0; i < 200; ++i) {
+      const auto [d, dd] = slopeDerivatives(u, t);
+      (d >= 0.0 ? below : above) = t;
+      if (std::isinf(above)) {  // still rising: grow at least twofold, toward the step's limit
+        if (t >= kSlopeLimit) break;
+        t = std::min(kSlopeLimit, std::max(2.0 * t, dd < 0.0 ? t - d / dd : 0.0));
+        continue;
+      }
+      const double newton = dd < 0.0 ? t - d / dd : NAN;
+      const double next = newton > below && newton < above ? newton : 0.5 * (below + above);
+      const bool done = std::abs(next - t) <= 1e-12 * t || above - below <= 1e-12 * above;
+      t = next;
+      if (done) break;
     }
-    if (t >= kSlopeLimit) return {logLikelihood(u, kSlopeLimit), kSlopeLimit};  // the step's limit
-    double outside = t;
-    for (int i = 0; i < 60 && outside - inside > 1e-12 * outside; ++i) {
-      const double mid = 0.5 * (inside + outside);
-      (slopeDerivative(u, mid) > 0.0 ? inside : outside) = mid;
-    }
-    const double best = 0.5 * (inside + outside);
-    return {logLikelihood(u, best), best};
+    if (std::isinf(above)) return {logLikelihood(u, kSlopeLimit), kSlopeLimit};
+    return {logLikelihood(u, t), t};
   }
 };
 

@@ -125,10 +125,16 @@ GridComparison compareWithGrid(const EdgeDesign& design, const Crossing& fitted,
   const Direction direction = fitted.slope > 0.0 ? Direction::Rising : Direction::Falling;
   const double range = design.high - design.low;
   // The grid's median width with n trials, at the fitted curve.
+  // A step's outcomes are certain: one run tells the width.
+  bool certain = true;
+  for (int level = 0; level < design.gridLevels; ++level) {
+    const double p = crossingCurve(design.level, fitted.estimate, fitted.slope, design.low + range * level / (design.gridLevels - 1));
+    certain = certain && (p < 1e-12 || p > 1.0 - 1e-12);
+  }
   const auto gridWidth = [&](int n) {
     core::RandomStream rng(seed, "grid comparison " + std::to_string(n));
     std::vector<double> widths;
-    for (int run = 0; run < kGridRuns; ++run) {
+    for (int run = 0; run < (certain ? 1 : kGridRuns); ++run) {
       std::vector<TrialGroup> groups;
       for (int level = 0; level < design.gridLevels; ++level) {
         TrialGroup g{design.low + range * level / (design.gridLevels - 1), n / design.gridLevels + (level < n % design.gridLevels ? 1 : 0), 0};

@@ -168,25 +168,43 @@ ProfileInterval profileInterval(const Eigen::MatrixXd& X, const Eigen::VectorXd&
   return out;
 }
 
-std::vector<bool> separatedColumns(const Eigen::MatrixXd& X, const Eigen::VectorXd& y) {
-  // Under separation maximum likelihood never converges: Newton's steps tend to a constant size
-  // along the separating direction, so those coefficients grow by about one per iteration while
-  // the others settle. Compare the coefficients after 60 iterations (or when the likelihood stops
-  // rising at double precision) with those halfway there.
-  std::vector<bool> out(static_cast<std::size_t>(X.cols()), false);
+namespace {
+
+// Maximum likelihood iterated 60 times (or until it stops rising at double precision): the path
+// along which, under separation, some coefficients grow by about one per iteration (Newton's
+// steps tend to a constant size along a separating direction). Empty when it converges.
+std::vector<Eigen::VectorXd> divergingPath(const Eigen::MatrixXd& X, const Eigen::VectorXd& y) {
   const std::vector<Eigen::Index> all = allColumns(X);
   std::vector<Eigen::VectorXd> path{Eigen::VectorXd::Zero(X.cols())};
   double l = logLikelihood(X, y, path.back(), Penalty::None);
   while (path.size() <= 60) {
     const Step step = newtonStep(X, y, path.back(), l, Penalty::None, all);
-    if (step.size < kStepTolerance) return out;  // converged: the estimate exists
+    if (step.size < kStepTolerance) return {};  // converged: the estimate exists
     if (!step.ascended) break;
     path.push_back(step.beta);
     l = step.logLikelihood;
   }
-  const Eigen::VectorXd& last = path.back();
-  const Eigen::VectorXd& half = path[path.size() / 2];
-  for (Eigen::Index j = 0; j < X.cols(); ++j) out[static_cast<std::size_t>(j)] = std::abs(last[j] - half[j]) > 1.0;
+  return path;
+}
+
+}  // namespace
+
+std::vector<bool> separatedColumns(const Eigen::MatrixXd& X, const Eigen::VectorXd& y) {
+  std::vector<bool> out(static_cast<std::size_t>(X.cols()), false);
+  const std::vector<Eigen::VectorXd> path = divergingPath(X, y);
+  if (path.empty()) return out;
+  // A coefficient that drifts along the path is at infinity only if its own profile likelihood
+  // keeps rising that way: under complete separation the others drift too, but any value of
+  // theirs does as well (their profile is flat), and a coefficient with a finite estimate has a
+  // profile that falls. Compared at 10 and 20 (log-odds per unit of a standardised column).
+  const Eigen::VectorXd drift = path.back() - path[path.size() / 2];
+  for (Eigen::Index j = 0; j < X.cols(); ++j) {
+    if (std::abs(drift[j]) <= 1.0) continue;
+    const double side = drift[j] > 0 ? 1.0 : -1.0;
+    const double near = fitLogistic(X, y, Penalty::None, {{static_cast<int>(j), 10.0 * side}}).logLikelihood;
+    const double far = fitLogistic(X, y, Penalty::None, {{static_cast<int>(j), 20.0 * side}}).logLikelihood;
+    out[static_cast<std::size_t>(j)] = far > near + 1e-9;
+  }
   return out;
 }
 

@@ -47,10 +47,11 @@ struct ProfileInterval {
 ProfileInterval profileInterval(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const LogisticFit& fit, int j, Penalty penalty,
                                 double reach);
 
-// Which columns' maximum-likelihood coefficients run off to infinity: separation (Albert and
-// Anderson 1984), detected as Lesaffre and Albert (1989) do, by iterating maximum likelihood on
-// and watching which coefficients keep growing. Columns should be on comparable scales (the
-// ranking's standardised design).
+// Which columns' maximum-likelihood coefficients are infinite: separation (Albert and Anderson
+// 1984, some outcomes predicted perfectly), detected as Lesaffre and Albert (1989) do, by
+// iterating maximum likelihood on and watching which coefficients keep growing, each confirmed by
+// its own profile likelihood still rising that way. All false when the estimate exists. Columns
+// should be on comparable scales (the ranking's standardised design).
 std::vector<bool> separatedColumns(const Eigen::MatrixXd& X, const Eigen::VectorXd& y);
 
 }  // namespace panelsim::study

@@ -30,9 +30,9 @@ struct Effect {
   std::string level;       // a level's effect against the reference; empty for a numeric factor
   double estimate = 0.0;   // log-odds (success) or mm (target error)
   double low = 0.0, high = 0.0;  // 95%; ±∞ where the profile reaches no bound
-  // Success only: maximum likelihood puts this effect at ±∞ (the trials at this level, or the
-  // factor with the others, predict some outcomes perfectly). Firth's estimate stays finite and
-  // its interval honest, but the data only bound the effect from one side.
+  // Success only: some outcomes are predicted perfectly and maximum likelihood puts this effect
+  // at ±∞ (its profile likelihood rises without end). Firth's estimate stays finite and its
+  // profile interval honest; the data bound the effect from one side only.
   bool separated = false;
   bool aliased = false;    // not estimable: the study varied it together with another factor
 };

@@ -70,8 +70,8 @@ std::string rankingMarkdown(const std::vector<Ranking>& rankings) {
   std::ostringstream md;
   md << "\n## Which factors matter\n\nSuccess: " << kSuccessMethod << "; effects in log-odds (+0.69 doubles the odds of success). "
      << "Target error: " << kErrorMethod << ". Scale: " << kScale
-     << ". Ranked by the largest effect. *Separated*: maximum likelihood puts the effect at infinity (those trials' outcomes are "
-        "predicted perfectly), so only its interval's finite side is a bound the data set.\n";
+     << ". Ranked by the largest effect. *Separated*: some outcomes are predicted perfectly and maximum likelihood puts this effect at "
+        "infinity; Firth's estimate is finite, and the data bound the effect from one side only.\n";
   for (const Ranking& r : rankings) {
     const bool success = r.response == Response::Success;
     md << "\n### " << r.task << ": " << (success ? "success" : "target error") << " (" << r.trials << " trials";

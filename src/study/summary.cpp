@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -14,6 +13,7 @@
 #include "core/error.hpp"
 #include "study/factor_value.hpp"
 #include "study/merge.hpp"
+#include "study/plot_script.hpp"
 #include "study/ranking_report.hpp"
 #include "study/statistics.hpp"
 #include "study/study_meta.hpp"
@@ -369,14 +369,6 @@ SummaryFiles writeSummary(const std::filesystem::path& dir) {
   return files;
 }
 
-bool writePlots(const std::filesystem::path& dir, const std::filesystem::path& dataDir) {
-  const std::filesystem::path script = dataDir / "scripts" / "plot_study.py";
-  const std::string command = "/usr/bin/python3 '" + script.string() + "' '" + dir.string() + "'";
-  if (std::system(command.c_str()) != 0) {
-    std::fprintf(stderr, "panelsim: warning: no plots for %s (%s failed; is python3-matplotlib installed?)\n", dir.c_str(), script.c_str());
-    return false;
-  }
-  return true;
-}
+bool writePlots(const std::filesystem::path& dir, const std::filesystem::path& dataDir) { return runPlotScript("plot_study.py", dir, dataDir); }
 
 }  // namespace panelsim::study

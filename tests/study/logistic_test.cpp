@@ -41,7 +41,9 @@ TEST(Logistic, SeparationIsDetectedAndFirthStaysFinite) {
   // Complete separation: x1 > 0.5 decides every outcome.
   Eigen::VectorXd complete(d.y.size());
   for (Eigen::Index i = 0; i < complete.size(); ++i) complete[i] = d.X(i, 1) > 0.5 ? 1.0 : 0.0;
-  EXPECT_TRUE(study::separatedColumns(d.X, complete)[1]);
+  const std::vector<bool> completeColumns = study::separatedColumns(d.X, complete);
+  EXPECT_TRUE(completeColumns[1]) << "x1 separates the outcomes (with the intercept: x1 > 0.5)";
+  EXPECT_FALSE(completeColumns[2]) << "x2 does not, though its coefficient drifts too";
   const study::LogisticFit fit = study::fitLogistic(d.X, complete, study::Penalty::Firth);
   ASSERT_TRUE(fit.converged);
   EXPECT_GT(fit.beta[1], 2.0);

@@ -58,18 +58,19 @@ TEST(Summary, LevelsInNumericOrderAndSplitByTheController) {
   EXPECT_EQ(by["groups"][0]["levels"][2]["rate"], 1.0);
   EXPECT_EQ(by["groups"][1]["levels"][2]["rate"], 0.0);
   EXPECT_FALSE(s["factors"]["controller.visual_kinematic_controller"].contains("by"));
-  // The ranking of six trials: every outcome of the controller off at 5° and 10° is a failure
-  // (separated), and six trials bound no effect away from zero.
+  // The ranking of six trials: the controller off fails every trial with an offset, a separation
+  // that rests on the controller; six trials bound no effect away from zero.
   const auto& ranking = s["ranking"]["success"];
   ASSERT_EQ(ranking.size(), 1u);
   EXPECT_EQ(ranking[0]["task"], "valve");
   ASSERT_EQ(ranking[0]["factors"].size(), 2u);
-  for (const auto& f : ranking[0]["factors"])
+  for (const auto& f : ranking[0]["factors"]) {
+    if (f["factor"] == "controller.visual_kinematic_controller") EXPECT_TRUE(f["effects"][0]["separated"].get<bool>());
     for (const auto& e : f["effects"]) {
-      EXPECT_TRUE(e["separated"].get<bool>());
       EXPECT_LT(e["ci95"][0].get<double>(), 0.0);
       EXPECT_GT(e["ci95"][1].get<double>(), 0.0);
     }
+  }
   ASSERT_EQ(s["failures"].size(), 1u);
   EXPECT_EQ(s["failures"][0]["count"], 2);
   EXPECT_EQ(s["failures"][0]["reason"], "still 2.0–3.1 cm away");
