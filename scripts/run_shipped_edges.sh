@@ -1,0 +1,38 @@
+#!/bin/sh
+# Re-runs the shipped edges from scratch, each into its own folder under results/edges/ (after a
+# change of the physics, the controllers or the mission): edge.json, edge.md, edge.png,
+# trials.csv and study.json beside the study file the edge searches.
+#   scripts/run_shipped_edges.sh [NAME...]     (default: all of them, in the order below)
+# THREADS sets the trials run at once (default: every core); PANELSIM names the binary (default:
+# build/panelsim); TRIALS the trials per edge (default 36, six batches of six). Each edge takes a
+# few minutes on the 2-core machine.
+set -eu
+root=$(cd "$(dirname "$0")/.." && pwd)
+panelsim=${PANELSIM:-$root/build/panelsim}
+[ -x "$panelsim" ] || { echo "$0: no $panelsim: build first (cmake -S . -B build && cmake --build build -j2)" >&2; exit 2; }
+cd "$root"  # study.json records the study file's path as given: keep it relative
+
+# name | study folder | edge arguments
+edges() {
+  cat <<'TABLE'
+currents_vkc_on|currents_vkc_on|--factor current.gauss_markov.speed.mean --success 0.9 --task both
+currents_vkc_off|currents_vkc_off|--factor current.gauss_markov.speed.mean --success 0.9 --task both
+encoder_offset_vkc_off|encoder_offset_vkc_off|--factor arm.encoders.offset --success 0.9 --task both
+panel_yaw_valve_up|panel_yaw_valve|--factor panel.pose.rpy.2 --success 0.9 --task valve --range -90deg:-60deg
+panel_yaw_valve_down|panel_yaw_valve|--factor panel.pose.rpy.2 --success 0.9 --task valve --range -120deg:-90deg
+TABLE
+}
+[ $# -gt 0 ] || set -- $(edges | cut -d'|' -f1)
+for name in "$@"; do
+  line=$(edges | grep "^$name|") || { echo "$0: no shipped edge $name (one of: $(edges | cut -d'|' -f1 | tr '\n' ' '))" >&2; exit 2; }
+  study=results/edges/$(echo "$line" | cut -d'|' -f2)/study.yaml
+  args=$(echo "$line" | cut -d'|' -f3)
+  out=results/edges/$name
+  [ "$out" = "$(dirname "$study")" ] || mkdir -p "$out"
+  rm -f "$out/trials.csv" "$out/study.json" "$out/edge.json" "$out/edge.md" "$out/edge.png"
+  echo "== $name" >&2
+  start=$(date +%s)
+  # shellcheck disable=SC2086  # the table's arguments are words
+  "$panelsim" edge "$study" $args --trials "${TRIALS:-36}" --out "$out" ${THREADS:+--threads "$THREADS"}
+  echo "== $name: $(( $(date +%s) - start )) s" >&2
+done
