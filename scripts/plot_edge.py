@@ -75,8 +75,11 @@ def main(folder):
     steps.set_ylabel(edge["factor"] + unit)
     g = edge["grid_comparison"]
     same = g["trials_for_same_width"]
-    steps.set_title("%d trials; a %d-level grid needs %s for this width" % (edge["trials"], g["levels"], same if same else "more than %d" % g["max_trials_tried"]),
-                    fontsize=9)
+    if c["width"] is None:
+        title = "%d trials; the interval is open" % edge["trials"]
+    else:
+        title = "%d trials; a %d-level grid needs %s for this width" % (edge["trials"], g["levels"], same if same else "more than %d" % g["max_trials_tried"])
+    steps.set_title(title, fontsize=9)
     steps.set_ylim(lo - 0.1 * (hi - lo), hi + 0.1 * (hi - lo))
     steps.grid(alpha=0.3)
     fig.tight_layout()

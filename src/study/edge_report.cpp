@@ -89,8 +89,9 @@ void writeEdge(const std::filesystem::path& dir, const EdgePlan& plan, const Edg
   std::snprintf(b, sizeof b, "%.4g", result.grid.widthAtSameTrials);
   md << "| a " << result.grid.levels << "-level grid, same trials | width " << (std::isfinite(result.grid.widthAtSameTrials) ? b : "open") << " |\n";
   md << "| a " << result.grid.levels << "-level grid, same width | "
-     << (result.grid.trialsForSameWidth > 0 ? std::to_string(result.grid.trialsForSameWidth) + " trials"
-                                            : "not within " + std::to_string(result.grid.maxTrials) + " trials")
+     << (!std::isfinite(c.width())                ? std::string("nothing to compare: the interval is open")
+         : result.grid.trialsForSameWidth > 0 ? std::to_string(result.grid.trialsForSameWidth) + " trials"
+                                              : "not within " + std::to_string(result.grid.maxTrials) + " trials")
      << " |\n\nGrid figures: " << kGridMethod << ". The interval: profile likelihood of a logistic curve through the crossing.\n\n";
   md << "## Batches\n\n| trials | placed | estimate after | 95% after |\n|---|---|---|---|\n";
   for (const EdgeBatch& e : result.batches)
