@@ -11,7 +11,7 @@ PACKAGES="cmake g++ make ccache pkg-config
   libopencv-dev libopencv-contrib-dev
   libompl-dev libfcl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev libode-dev ompl-demos
   libgtest-dev libgmock-dev libbenchmark-dev
-  python3-matplotlib
+  python3-matplotlib python3-numpy python3-pandas python3-statsmodels
   chromium
   clang libclang-rt-14-dev libfuzzer-14-dev
   slurm-wlm munge"
