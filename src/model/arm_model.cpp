@@ -68,9 +68,12 @@ class CaptureHandler : public console_bridge::OutputHandler {
   CaptureHandler(const CaptureHandler&) = delete;
   CaptureHandler& operator=(const CaptureHandler&) = delete;
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
-    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN && !text.empty()) messages.push_back(text);
+    if (text.empty()) return;
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) messages.push_back(text);
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && firstError.empty()) firstError = text;
   }
   std::vector<std::string> messages;
+  std::string firstError;
 };
 
 core::Pose toPose(const urdf::Pose& p) {
@@ -124,8 +127,12 @@ ArmModel loadArmModel(const std::filesystem::path& urdfPath, const std::string& 
     std::lock_guard<std::mutex> lock(parseMutex);
     CaptureHandler capture;
     urdf = urdf::parseURDF(text);
-    if (!urdf) {
-      std::string why = capture.messages.empty() ? "not a valid URDF" : capture.messages.back();
+    // urdfdom reports some bad values (an inertia element that is not a number) as errors yet
+    // returns a model with the value defaulted: an error it logs is a file that does not parse.
+    if (!urdf || !capture.firstError.empty()) {
+      std::string why = !capture.firstError.empty() ? capture.firstError
+                        : capture.messages.empty() ? "not a valid URDF"
+                                                   : capture.messages.back();
       for (auto& ch : why)
         if (ch == '\n') ch = ' ';
       throw core::InputError({file, 0}, "", "URDF does not parse: " + why);
