@@ -12,6 +12,7 @@
 #include <map>
 #include <set>
 
+#include "core/child_process.hpp"
 #include "study/merge.hpp"
 #include "study/sampling.hpp"
 #include "study/study_meta.hpp"
@@ -46,13 +47,7 @@ struct Child {
     row.status = TrialStatus::Error;
     row.error = e.what();
   }
-  const std::string line = formatRow(row);
-  std::size_t done = 0;
-  while (done < line.size()) {
-    const ssize_t n = ::write(pipe, line.data() + done, line.size() - done);
-    if (n <= 0) break;
-    done += static_cast<std::size_t>(n);
-  }
+  core::writeAll(pipe, formatRow(row));  // a parent gone has nobody to tell
   ::close(pipe);
   std::fflush(nullptr);
   ::_exit(0);
@@ -65,8 +60,7 @@ std::string crashedRow(const StudySpec& spec, std::uint64_t index, const Sample&
   row.seed = trialSeed(spec.seed, index);
   row.factors = sample.values;
   row.status = TrialStatus::Crashed;
-  row.error = WIFSIGNALED(status) ? std::string("killed by signal ") + std::to_string(WTERMSIG(status)) + " (" + strsignal(WTERMSIG(status)) + ")"
-                                  : "exited with status " + std::to_string(WEXITSTATUS(status)) + " without a result";
+  row.error = core::describeExitStatus(status) + (WIFSIGNALED(status) ? "" : " without a result");
   return formatRow(row);
 }
 
@@ -115,13 +109,7 @@ void sortByIndex(const std::filesystem::path& csv) {
   const std::filesystem::path sorted = csv.string() + ".sorted";
   const int fd = ::open(sorted.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   if (fd < 0) return;  // the appended file stays, complete
-  std::size_t written = 0;
-  while (written < text.size()) {
-    const ssize_t n = ::write(fd, text.data() + written, text.size() - written);
-    if (n <= 0) break;
-    written += static_cast<std::size_t>(n);
-  }
-  const bool ok = written == text.size() && ::fsync(fd) == 0;
+  const bool ok = core::writeAll(fd, text) && ::fsync(fd) == 0;
   ::close(fd);
   if (ok) std::filesystem::rename(sorted, csv);
   else std::filesystem::remove(sorted);
@@ -191,12 +179,7 @@ RunSummary runTrials(const StudySpec& spec, const std::vector<std::uint64_t>& pe
   const int fd = ::open(csv.c_str(), O_WRONLY | O_APPEND);
   if (fd < 0) throw core::InputError({csv.string(), 0}, "", std::string("cannot append: ") + std::strerror(errno));
   const auto append = [&](const std::string& line) {
-    std::size_t written = 0;
-    while (written < line.size()) {
-      const ssize_t n = ::write(fd, line.data() + written, line.size() - written);
-      if (n <= 0) throw std::runtime_error(std::string("writing trials.csv: ") + std::strerror(errno));
-      written += static_cast<std::size_t>(n);
-    }
+    if (!core::writeAll(fd, line)) throw std::runtime_error(std::string("writing trials.csv: ") + std::strerror(errno));
     ::fsync(fd);
   };
 

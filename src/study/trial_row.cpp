@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "core/csv.hpp"
+
 namespace panelsim::study {
 
 const char* statusName(TrialStatus s) {
@@ -16,16 +18,6 @@ const char* statusName(TrialStatus s) {
 
 namespace {
 const char* kTaskColumns[] = {"success", "failed_phase", "reason", "duration_s", "ee_error_m", "target_error_m"};
-
-std::string quote(const std::string& field) {
-  if (field.find_first_of(",\"\n\r") == std::string::npos) return field;
-  std::string out = "\"";
-  for (const char ch : field) {
-    if (ch == '"') out += '"';
-    out += ch == '\n' || ch == '\r' ? ' ' : ch;
-  }
-  return out + "\"";
-}
 
 std::vector<std::string> taskFields(const TaskColumns& t) {
   return {t.success, t.failedPhase, t.reason, t.duration, t.believedError, t.targetError};
@@ -54,7 +46,7 @@ std::string formatRow(const TrialRow& row) {
   fields.push_back(row.simulatedTime);
   fields.push_back(row.wallTime);
   std::string line;
-  for (std::size_t i = 0; i < fields.size(); ++i) line += (i ? "," : "") + quote(fields[i]);
+  for (std::size_t i = 0; i < fields.size(); ++i) line += (i ? "," : "") + core::csvField(fields[i]);
   return line + "\n";
 }
 
