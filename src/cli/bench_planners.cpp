@@ -1,5 +1,6 @@
 // panelsim bench-planners [WORLD] --planners FILE --runs N --time T [--out DIR]: an OMPL benchmark
 // of a planner set on the approach problems, with its log, CSV, Markdown table and box plots.
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -9,6 +10,7 @@
 #include "cli/common.hpp"
 #include "cli/planning_common.hpp"
 #include "planning/benchmark.hpp"
+#include "planning/benchmark_tables.hpp"
 
 namespace panelsim::cli {
 namespace {
@@ -57,6 +59,8 @@ void run(const BenchArgs& args) {
   planning::writeRunsCsv(out / "runs.csv", runs);
   planning::writeSummaryMarkdown(out / "summary.md", runs, options);
   plot(out / "runs.csv", out);
+  const auto crashed = std::count_if(runs.begin(), runs.end(), [](const planning::RunRecord& r) { return !r.crash.empty(); });
+  if (crashed > 0) std::fprintf(stderr, "bench-planners: %td of %zu runs crashed (listed in summary.md)\n", crashed, runs.size());
   std::printf("wrote %s: one OMPL log per problem (*.log, for ompl_benchmark_statistics), runs.csv, summary.md, box plots (*.png)\n",
               out.c_str());
 }
@@ -65,10 +69,11 @@ void run(const BenchArgs& args) {
 
 void addBenchPlannersCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("bench-planners",
-                                 "Compare planners (ompl::tools::Benchmark) on the approach problems of both tasks (initial posture →\n"
-                                 "pre-manipulation, pre-manipulation → manipulation) and on the valve approach around the protective\n"
-                                 "bar of worlds/tank_obstacle.yaml. Writes the OMPL logs, a CSV of every run, a Markdown table and box\n"
-                                 "plots. Progress goes to stderr.");
+                                 "Compare planners on the approach problems of both tasks (initial posture → pre-manipulation,\n"
+                                 "pre-manipulation → manipulation) and on the valve approach around the protective bar of\n"
+                                 "worlds/tank_obstacle.yaml. Each planner's runs run in a process of their own: a planner that crashes\n"
+                                 "is recorded as crashed and the others go on. Writes the OMPL logs, a CSV of every run, a Markdown\n"
+                                 "table and box plots. Progress goes to stderr.");
   auto args = std::make_shared<BenchArgs>();
   cmd->add_option("world", args->world, "World file (YAML); default: worlds/tank.yaml");
   cmd->add_option("--planners", args->planners, "Planner set (YAML); default: planners/default.yaml");

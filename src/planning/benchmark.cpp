@@ -1,16 +1,11 @@
 #include "planning/benchmark.hpp"
 
-#include <ompl/tools/benchmark/Benchmark.h>
-
-#include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <fstream>
 #include <limits>
-#include <map>
+#include <system_error>
 
 #include "core/random.hpp"
-#include "planning/ompl_planners.hpp"
+#include "planning/contained_benchmark.hpp"
 #include "planning/ompl_session.hpp"
 #include "planning/ompl_setup.hpp"
 
@@ -42,21 +37,40 @@ double number(const ompl::tools::Benchmark::RunProperties& run, const std::strin
   }
 }
 
-double quantile(std::vector<double> v, double q) {
-  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return std::isnan(x); }), v.end());
-  if (v.empty()) return kNaN;
-  std::sort(v.begin(), v.end());
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const auto lo = static_cast<std::size_t>(std::floor(pos));
-  const auto hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
+// runs.csv's word for OMPL's planner status.
+std::string statusWord(double statusEnum) {
+  using S = ompl::base::PlannerStatus;
+  if (std::isnan(statusEnum)) return "unknown";
+  switch (static_cast<S::StatusType>(static_cast<int>(statusEnum))) {
+    case S::EXACT_SOLUTION: return "solved";
+    case S::APPROXIMATE_SOLUTION: return "approximate";
+    case S::TIMEOUT: return "timeout";
+    case S::CRASH: return "crashed";
+    case S::ABORT: return "aborted";
+    case S::INVALID_START: return "invalid_start";
+    case S::INVALID_GOAL: return "invalid_goal";
+    case S::UNRECOGNIZED_GOAL_TYPE: return "unrecognized_goal";
+    default: return "unknown";
+  }
 }
 
-std::string cell(double x, const char* format) {
-  if (std::isnan(x)) return "–";
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, format, x);
-  return buffer;
+RunRecord record(const std::string& problem, const std::string& planner, int run, const ompl::tools::Benchmark::RunProperties& r,
+                 const std::string& crash) {
+  RunRecord rec;
+  rec.problem = problem;
+  rec.planner = planner;
+  rec.run = run;
+  rec.solved = number(r, "solved BOOLEAN") == 1.0;
+  rec.status = statusWord(number(r, "status ENUM"));
+  rec.crash = crash;
+  rec.time = number(r, "time REAL");
+  rec.length = number(r, "solution length REAL");
+  rec.clearance = number(r, "solution clearance REAL");
+  rec.simplifiedLength = number(r, "simplified solution length REAL");
+  rec.simplifiedClearance = number(r, "simplified solution clearance REAL");
+  rec.simplifyTime = number(r, "simplification time REAL");
+  if (!rec.solved) rec.length = rec.clearance = rec.simplifiedLength = rec.simplifiedClearance = rec.simplifyTime = kNaN;
+  return rec;
 }
 
 }  // namespace
@@ -77,92 +91,36 @@ std::vector<RunRecord> runBenchmark(const std::vector<BenchmarkProblem>& problem
   std::vector<RunRecord> records;
   for (std::size_t k = 0; k < problems.size(); ++k) {
     const BenchmarkProblem& bp = problems[k];
-    const OmplSession session(core::streamSeed(options.seed, bp.slug));
-    auto setup = makeSetup(bp.problem);
-    ompl::tools::Benchmark benchmark(*setup, bp.problem.name);
-    for (const auto& spec : planners) benchmark.addPlanner(makePlanner(spec, setup->getSpaceInformation()));
+    std::shared_ptr<ompl::geometric::SimpleSetup> setup;
+    {
+      const OmplSession session(core::streamSeed(options.seed, bp.slug));
+      setup = makeSetup(bp.problem);
+    }
+    const std::string prefix = "[" + std::to_string(k + 1) + "/" + std::to_string(problems.size()) + "] " + bp.problem.name + ": ";
+    ContainedBenchmark::Settings settings;
+    settings.slug = bp.slug;
+    settings.seed = options.seed;
+    settings.hangAfter = options.hangAfter > 0.0 ? options.hangAfter : 2.0 * options.timeLimit + 10.0;
+    settings.event = [&](const std::string& planner, int run, const PlannerRun* finished) {
+      const std::string what = planner + " run " + std::to_string(run + 1) + "/" + std::to_string(options.runs);
+      if (!finished) progress(prefix + what);
+      else if (!finished->crash.empty()) progress(prefix + what + " crashed: " + finished->crash);
+    };
+    ContainedBenchmark benchmark(*setup, bp.problem, planners, settings);
     ompl::tools::Benchmark::Request request(options.timeLimit, 4096.0, static_cast<unsigned>(options.runs));
-    request.displayProgress = false;   // progress goes to stderr below, not to stdout
-    request.saveConsoleOutput = false; // no stray .console files in the working folder
-    int run = 0;
-    std::string current;
-    benchmark.setPlannerSwitchEvent([&](const ompl::base::PlannerPtr& p) {
-      current = p->getName();
-      run = 0;
-    });
-    benchmark.setPreRunEvent([&](const ompl::base::PlannerPtr&) {
-      progress("[" + std::to_string(k + 1) + "/" + std::to_string(problems.size()) + "] " + bp.problem.name + ": " + current + " run " +
-               std::to_string(++run) + "/" + std::to_string(options.runs));
-    });
     benchmark.benchmark(request);
     const auto log = outDir / (bp.slug + ".log");
-    benchmark.saveResultsToFile(log.string().c_str());
+    if (!benchmark.saveResultsToFile(log.string().c_str()))
+      throw std::filesystem::filesystem_error("cannot write the benchmark log", log, std::make_error_code(std::errc::io_error));
     const auto& experiment = benchmark.getRecordedExperimentData();
     for (std::size_t i = 0; i < experiment.planners.size(); ++i) {
       for (std::size_t j = 0; j < experiment.planners[i].runs.size(); ++j) {
-        const auto& r = experiment.planners[i].runs[j];
-        RunRecord rec;
-        rec.problem = bp.problem.name;
-        rec.planner = planners[i].label;
-        rec.run = static_cast<int>(j);
-        rec.solved = number(r, "solved BOOLEAN") == 1.0;
-        rec.time = number(r, "time REAL");
-        rec.length = number(r, "solution length REAL");
-        rec.clearance = number(r, "solution clearance REAL");
-        rec.simplifiedLength = number(r, "simplified solution length REAL");
-        rec.simplifiedClearance = number(r, "simplified solution clearance REAL");
-        rec.simplifyTime = number(r, "simplification time REAL");
-        if (!rec.solved) rec.length = rec.clearance = rec.simplifiedLength = rec.simplifiedClearance = rec.simplifyTime = kNaN;
-        records.push_back(rec);
+        records.push_back(record(bp.problem.name, planners[i].label, static_cast<int>(j), experiment.planners[i].runs[j],
+                                 benchmark.crashes()[i][j]));
       }
     }
   }
   return records;
-}
-
-void writeRunsCsv(const std::filesystem::path& file, const std::vector<RunRecord>& runs) {
-  std::ofstream out(file);
-  out << "problem,planner,run,solved,time_s,length_rad,clearance_m,simplified_length_rad,simplified_clearance_m,simplify_time_s\n";
-  const auto value = [](double x) { return std::isnan(x) ? std::string() : cell(x, "%.9g"); };
-  for (const auto& r : runs) {
-    out << '"' << r.problem << "\"," << r.planner << "," << r.run << "," << (r.solved ? 1 : 0) << "," << value(r.time) << "," << value(r.length)
-        << "," << value(r.clearance) << "," << value(r.simplifiedLength) << "," << value(r.simplifiedClearance) << "," << value(r.simplifyTime)
-        << "\n";
-  }
-}
-
-void writeSummaryMarkdown(const std::filesystem::path& file, const std::vector<RunRecord>& runs, const BenchmarkOptions& options) {
-  std::ofstream out(file);
-  out << "# Planner comparison\n\n" << options.runs << " runs per planner and problem, at most " << options.timeLimit
-      << " s each (seed " << options.seed << "). Time over all runs; length (joint space, rad), clearance (m, at the path's vertices) and "
-      << "simplified length are medians over the solved runs.\n";
-  std::vector<std::string> problems;
-  for (const auto& r : runs)
-    if (std::find(problems.begin(), problems.end(), r.problem) == problems.end()) problems.push_back(r.problem);
-  for (const auto& problem : problems) {
-    out << "\n## " << problem << "\n\n";
-    out << "| planner | success % | time median (ms) | time p90 (ms) | length (rad) | clearance (m) | simplified length (rad) |\n";
-    out << "|---|---:|---:|---:|---:|---:|---:|\n";
-    std::vector<std::string> planners;
-    for (const auto& r : runs)
-      if (r.problem == problem && std::find(planners.begin(), planners.end(), r.planner) == planners.end()) planners.push_back(r.planner);
-    for (const auto& planner : planners) {
-      std::vector<double> time, length, clearance, simplified;
-      int solved = 0, total = 0;
-      for (const auto& r : runs) {
-        if (r.problem != problem || r.planner != planner) continue;
-        ++total;
-        solved += r.solved ? 1 : 0;
-        time.push_back(r.time * 1e3);
-        length.push_back(r.length);
-        clearance.push_back(r.clearance);
-        simplified.push_back(r.simplifiedLength);
-      }
-      out << "| " << planner << " | " << cell(100.0 * solved / std::max(total, 1), "%.0f") << " | " << cell(quantile(time, 0.5), "%.2f")
-          << " | " << cell(quantile(time, 0.9), "%.2f") << " | " << cell(quantile(length, 0.5), "%.3f") << " | "
-          << cell(quantile(clearance, 0.5), "%.4f") << " | " << cell(quantile(simplified, 0.5), "%.3f") << " |\n";
-    }
-  }
 }
 
 }  // namespace panelsim::planning

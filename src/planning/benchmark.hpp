@@ -1,14 +1,18 @@
 #pragma once
-// Planner comparisons: ompl::tools::Benchmark over the approach problems, and the tables drawn
-// from it. One OMPL log per problem (read by `ompl_benchmark_statistics` into SQLite for Planner
-// Arena), one CSV row per run, and a Markdown summary.
+// Planner comparisons over the approach problems: one OMPL log per problem (read by
+// `ompl_benchmark_statistics` into SQLite for Planner Arena) and one record per run, which
+// benchmark_tables.hpp turns into runs.csv and summary.md.
 //
-// Seeds: each problem's benchmark runs in one OmplSession seeded from the benchmark seed and the
-// problem, so the sequence of runs starts from the same generator state; runs are still timed, so
-// anytime planners and PRM's thread make the numbers vary from one benchmark to the next.
+// How the runs are made (contained_benchmark.hpp): on the planning thread with progress sampled
+// race-free, each planner's runs in child processes so that a crash is a recorded run, each run
+// seeded from (seed, problem, planner label, run index) with a fresh setup and planner. Runs are
+// still timed: anytime planners (RRT*, Informed RRT*, BIT*, PRM, PRM*) do as many iterations as
+// the clock allows, so their numbers vary between benchmarks; planners that stop at their first
+// solution (RRTConnect, KPIECE1, ...) give the same numbers for the same seed.
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -33,14 +37,19 @@ struct BenchmarkOptions {
   int runs = 10;
   double timeLimit = 1.0;  // s per run
   std::uint64_t seed = 1;
+  // s without a finished run before its process is killed and the run recorded as hung;
+  // 0: 2 × timeLimit + 10 s (setup and simplification come on top of the solve).
+  double hangAfter = 0.0;
 };
 
-// One run, as the OMPL log has it (NaN where the run found nothing).
+// One run (NaN where the run found nothing).
 struct RunRecord {
   std::string problem, planner;
   int run = 0;
   bool solved = false;
-  double time = 0.0;               // s
+  std::string status;              // "solved", "approximate", "timeout", "crashed", ... (runStatusWord)
+  std::string crash;               // why a crashed run has no result: "killed by signal 11 (Segmentation fault)"
+  double time = 0.0;               // s; for a crashed run, until the crash was seen
   double length = 0.0;             // rad, as found
   double clearance = 0.0;          // m, at the path's vertices (OMPL's PathGeometric::clearance)
   double simplifiedLength = 0.0;   // rad, after OMPL's simplifier
@@ -49,14 +58,10 @@ struct RunRecord {
 };
 
 // Runs every planner on every problem, writes `<outDir>/<slug>.log` for each problem and returns
-// the runs. `progress` receives one line per run (the CLI prints them on stderr).
+// the runs. `progress` receives a line as each run starts and when a run crashed (the CLI prints
+// them on stderr). Call it holding no OmplSession.
 std::vector<RunRecord> runBenchmark(const std::vector<BenchmarkProblem>& problems, const std::vector<PlannerSpec>& planners,
                                     const BenchmarkOptions& options, const std::filesystem::path& outDir,
                                     const std::function<void(const std::string&)>& progress);
-
-void writeRunsCsv(const std::filesystem::path& file, const std::vector<RunRecord>& runs);
-// Per problem and planner: success %, time median and p90, medians of length, clearance and
-// simplified length over the solved runs.
-void writeSummaryMarkdown(const std::filesystem::path& file, const std::vector<RunRecord>& runs, const BenchmarkOptions& options);
 
 }  // namespace panelsim::planning

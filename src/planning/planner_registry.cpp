@@ -30,6 +30,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
+#include <stdexcept>
 #include <utility>
 
 #include "core/yaml.hpp"
@@ -42,16 +43,15 @@ namespace {
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
-using Allocator = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr&)>;
-
 template <class P>
 ob::PlannerPtr make(const ob::SpaceInformationPtr& si) {
   return std::make_shared<P>(si);
 }
 
 // The one table of planners: a name and a constructor each. Parameters are never listed here.
-const std::vector<std::pair<std::string, Allocator>>& table() {
-  static const std::vector<std::pair<std::string, Allocator>> planners = {
+// registerPlannerType appends to it.
+std::vector<std::pair<std::string, PlannerAllocator>>& table() {
+  static std::vector<std::pair<std::string, PlannerAllocator>> planners = {
       {"RRTConnect", make<og::RRTConnect>},   {"RRT", make<og::RRT>},         {"RRTstar", make<og::RRTstar>},
       {"InformedRRTstar", make<og::InformedRRTstar>}, {"BITstar", make<og::BITstar>}, {"ABITstar", make<og::ABITstar>},
       {"AITstar", make<og::AITstar>},         {"PRM", make<og::PRM>},         {"PRMstar", make<og::PRMstar>},
@@ -62,6 +62,16 @@ const std::vector<std::pair<std::string, Allocator>>& table() {
       {"LazyRRT", make<og::LazyRRT>},         {"TRRT", make<og::TRRT>},       {"BiTRRT", make<og::BiTRRT>},
   };
   return planners;
+}
+
+// The names of table(), in its order.
+std::vector<std::string>& typeNames() {
+  static std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const auto& [name, allocate] : table()) out.push_back(name);
+    return out;
+  }();
+  return names;
 }
 
 std::string joined(const std::vector<std::string>& words) {
@@ -136,13 +146,13 @@ void applyParam(ob::Planner& planner, const PlannerSpec& spec, const PlannerPara
 
 }  // namespace
 
-const std::vector<std::string>& plannerTypes() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> out;
-    for (const auto& [name, allocate] : table()) out.push_back(name);
-    return out;
-  }();
-  return names;
+const std::vector<std::string>& plannerTypes() { return typeNames(); }
+
+void registerPlannerType(const std::string& name, PlannerAllocator allocate) {
+  for (const auto& known : typeNames())
+    if (known == name) throw std::invalid_argument("planner type '" + name + "' is registered already");
+  table().emplace_back(name, std::move(allocate));
+  typeNames().push_back(name);
 }
 
 ob::PlannerPtr makePlanner(const PlannerSpec& spec, const ob::SpaceInformationPtr& si) {

@@ -18,6 +18,30 @@ std::string slurp(const std::filesystem::path& file) {
 
 bool haveProgram(const std::string& name) { return std::system(("command -v " + name + " > /dev/null 2>&1").c_str()) == 0; }
 
+const char* kProblems[] = {"valve_pre_manipulation", "valve_manipulation", "hotstab_pre_manipulation", "hotstab_manipulation",
+                           "obstacle_valve_pre_manipulation"};
+
+// Loads the logs in `dir` into `dir`/benchmark.db with ompl_benchmark_statistics.
+bool loadLogs(const std::filesystem::path& dir) {
+  std::string logs;
+  for (const char* p : kProblems) logs += " " + (dir / (std::string(p) + ".log")).string();
+  std::filesystem::remove(dir / "benchmark.db");
+  return std::system(("ompl_benchmark_statistics" + logs + " -d " + (dir / "benchmark.db").string() + " > /dev/null 2>&1").c_str()) == 0;
+}
+
+// What a query prints, by /usr/bin/python3's sqlite3: one line per row, the row's values joined by spaces.
+std::string query(const std::filesystem::path& db, const std::string& sql) {
+  const std::string command = "/usr/bin/python3 -c \"import sqlite3\nfor row in sqlite3.connect('" + db.string() + "').execute('" + sql +
+                              "'): print(*row)\"";
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return "";
+  std::string out;
+  char line[512];
+  while (fgets(line, sizeof line, pipe)) out += line;
+  pclose(pipe);
+  return out;
+}
+
 }  // namespace
 
 TEST(BenchPlanners, WritesLogsCsvTableAndPlotsThatOmplReads) {
@@ -27,14 +51,12 @@ TEST(BenchPlanners, WritesLogsCsvTableAndPlotsThatOmplReads) {
   const RunResult r = runPanelsim("bench-planners --planners " + set.string() + " --runs 2 --time 0.1 --out " + (dir / "out").string());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("fast_kpiece run 2/2"), std::string::npos) << "progress lines: " << r.output;
-  const char* problems[] = {"valve_pre_manipulation", "valve_manipulation", "hotstab_pre_manipulation", "hotstab_manipulation",
-                            "obstacle_valve_pre_manipulation"};
-  for (const char* p : problems) EXPECT_TRUE(std::filesystem::exists(dir / "out" / (std::string(p) + ".log"))) << p;
+  for (const char* p : kProblems) EXPECT_TRUE(std::filesystem::exists(dir / "out" / (std::string(p) + ".log"))) << p;
   const std::string csv = slurp(dir / "out" / "runs.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 5 * 2 * 2) << csv;
   const std::string md = slurp(dir / "out" / "summary.md");
-  for (const char* text : {"| planner | success % | time median (ms) | time p90 (ms) | length (rad) | clearance (m) | simplified length (rad) |",
-                           "## tank_obstacle valve: initial → pre_manipulation", "| fast_kpiece |"}) {
+  for (const char* text : {"| planner | success % | crashed | time median (ms) | time p90 (ms) | length (rad) | clearance (m) | simplified length (rad) |",
+                           "## tank_obstacle valve: initial → pre_manipulation", "| fast_kpiece |", "None of the 20 runs crashed."}) {
     EXPECT_NE(md.find(text), std::string::npos) << text << "\n" << md;
   }
   if (std::system("/usr/bin/python3 -c 'import matplotlib' > /dev/null 2>&1") == 0) {
@@ -42,19 +64,30 @@ TEST(BenchPlanners, WritesLogsCsvTableAndPlotsThatOmplReads) {
   }
 
   if (!haveProgram("ompl_benchmark_statistics")) GTEST_SKIP() << "ompl_benchmark_statistics (Debian package ompl-demos) is not installed";
-  std::string logs;
-  for (const char* p : problems) logs += " " + (dir / "out" / (std::string(p) + ".log")).string();
-  const auto db = dir / "out" / "benchmark.db";
-  ASSERT_EQ(std::system(("ompl_benchmark_statistics" + logs + " -d " + db.string() + " > /dev/null 2>&1").c_str()), 0);
+  ASSERT_TRUE(loadLogs(dir / "out"));
   // The database holds every run of every experiment.
-  const std::string query = "/usr/bin/python3 -c \"import sqlite3; c = sqlite3.connect('" + db.string() +
-                            "'); print(c.execute('select count(*) from runs').fetchone()[0], c.execute('select count(*) from experiments').fetchone()[0])\"";
-  FILE* pipe = popen(query.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  char line[64] = {0};
-  ASSERT_NE(fgets(line, sizeof line, pipe), nullptr);
-  pclose(pipe);
-  EXPECT_EQ(std::string(line), "20 5\n");
+  EXPECT_EQ(query(dir / "out" / "benchmark.db", "select count(*), count(distinct experimentid) from runs"), "20 5\n");
+}
+
+TEST(BenchPlanners, TheDefaultSetRunsAndItsLogsLoadWithProgress) {
+  const auto dir = scratchDir("bench_planners_default");
+  std::filesystem::remove_all(dir / "out");
+  const RunResult r = runPanelsim("bench-planners --runs 1 --time 0.1 --out " + (dir / "out").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.output.find("crashed"), std::string::npos) << r.output;
+  if (!haveProgram("ompl_benchmark_statistics")) GTEST_SKIP() << "ompl_benchmark_statistics (Debian package ompl-demos) is not installed";
+  ASSERT_TRUE(loadLogs(dir / "out"));
+  const auto db = dir / "out" / "benchmark.db";
+  // Every planner of planners/default.yaml, in every experiment.
+  EXPECT_EQ(query(db, "select name, count(*) from runs join plannerConfigs on runs.plannerid = plannerConfigs.id group by name order by name"),
+            "geometric_BKPIECE1 5\ngeometric_EST 5\ngeometric_FMT 5\ngeometric_InformedRRTstar 5\ngeometric_KPIECE1 5\n"
+            "geometric_LBKPIECE1 5\ngeometric_LazyPRM 5\ngeometric_PRM 5\ngeometric_PRMstar 5\ngeometric_RRT 5\n"
+            "geometric_RRTConnect 5\ngeometric_RRTstar 5\ngeometric_SBL 5\ngeometric_STRIDE 5\ngeometric_kBITstar 5\n");
+  // Progress rows for every run of the planners that declare progress properties.
+  EXPECT_EQ(query(db, "select name, count(distinct runid) from progress join runs on progress.runid = runs.id join plannerConfigs on "
+                      "runs.plannerid = plannerConfigs.id group by name order by name"),
+            "geometric_InformedRRTstar 5\ngeometric_LazyPRM 5\ngeometric_PRM 5\ngeometric_PRMstar 5\ngeometric_RRTstar 5\n"
+            "geometric_kBITstar 5\n");
 }
 
 TEST(BenchPlanners, ABadPlannerSetIsALocatedError) {

@@ -9,6 +9,7 @@
 #include "planning/ompl_planners.hpp"
 #include "planning/ompl_session.hpp"
 #include "planning/support.hpp"
+#include "planning/test_planners.hpp"
 
 using namespace panelsim;
 
@@ -62,10 +63,11 @@ TEST(PlannerRegistry, ParametersReachThePlannerByName) {
 }
 
 TEST(PlannerRegistry, BadSetsAreLocatedErrors) {
-  EXPECT_EQ(loadError("unknown_planner", "planners:\n  RRTConnect: {}\n  Dijkstra: {}\n"),
-            ":3: planners.Dijkstra: unknown planner 'Dijkstra' (known: RRTConnect, RRT, RRTstar, InformedRRTstar, BITstar, ABITstar, AITstar, "
-            "PRM, PRMstar, LazyPRM, LazyPRMstar, KPIECE1, BKPIECE1, LBKPIECE1, EST, BiEST, ProjEST, SBL, FMT, BFMT, STRIDE, LazyRRT, TRRT, "
-            "BiTRRT)");
+  // OMPL's planners, then any a test of this binary registered.
+  const std::string unknown = ":3: planners.Dijkstra: unknown planner 'Dijkstra' (known: RRTConnect, RRT, RRTstar, InformedRRTstar, BITstar, "
+                              "ABITstar, AITstar, PRM, PRMstar, LazyPRM, LazyPRMstar, KPIECE1, BKPIECE1, LBKPIECE1, EST, BiEST, ProjEST, SBL, "
+                              "FMT, BFMT, STRIDE, LazyRRT, TRRT, BiTRRT";
+  EXPECT_EQ(loadError("unknown_planner", "planners:\n  RRTConnect: {}\n  Dijkstra: {}\n").substr(0, unknown.size()), unknown);
   EXPECT_EQ(loadError("unknown_type", "planners:\n  fast:\n    planner: RRTconnect\n").substr(0, 48), ":2: planners.fast.planner: unknown planner 'RRTc");
   EXPECT_EQ(loadError("unknown_param", "planners:\n  RRT:\n    rnage: 0.2\n"),
             ":3: planners.RRT.rnage: unknown parameter of RRT (it has: goal_bias, intermediate_states, range)");
@@ -84,4 +86,16 @@ TEST(PlannerRegistry, BadSetsAreLocatedErrors) {
 TEST(PlannerRegistry, PlannerOfTypeRejectsUnknownNames) {
   EXPECT_EQ(planning::plannerOfType("KPIECE1").type, "KPIECE1");
   EXPECT_THROW(planning::plannerOfType("KPIECE"), core::InputError);
+}
+
+TEST(PlannerRegistry, APlannerRegisteredByATestIsKnownLikeOmplsOwn) {
+  test::registerTestPlanners();
+  const auto& types = planning::plannerTypes();
+  EXPECT_NE(std::find(types.begin(), types.end(), "SegfaultingRRTConnect"), types.end());
+  const auto file = test::scratchDir("registry") / "registered.yaml";
+  std::ofstream(file) << "planners:\n  crashing: {planner: SegfaultingRRTConnect, range: 0.5}\n";
+  const auto set = planning::loadPlannerSet(file);
+  ASSERT_EQ(set.size(), 1u);
+  EXPECT_EQ(set[0].type, "SegfaultingRRTConnect");
+  EXPECT_THROW(planning::registerPlannerType("RRT", nullptr), std::invalid_argument);
 }

@@ -11,14 +11,6 @@ using namespace panelsim;
 
 namespace {
 
-planning::PlanningProblem valveApproach(const std::shared_ptr<const planning::CollisionModel>& model) {
-  const auto& w = model->world();
-  const planning::Scene scene(model, planning::ScenePose::fromWorld(w));
-  auto a = planning::approachProblem(scene, model::Task::Valve, "pre_manipulation", w.initialArmPosture(model::Task::Valve), 0.0,
-                                     w.bMo(model::Task::Valve));
-  return *a.problem;
-}
-
 const std::shared_ptr<const planning::CollisionModel>& obstacleModel() {
   static const auto m = std::make_shared<const planning::CollisionModel>(test::loadShippedWorld("tank_obstacle.yaml"));
   return m;
@@ -43,7 +35,7 @@ bool samePath(const planning::PlanResult& a, const planning::PlanResult& b) {
 
 TEST(Planner, EveryRegisteredPlannerSolvesTheEasyApproach) {
   // With the parameters of the default set where it has the planner, else OMPL's defaults.
-  const auto problem = valveApproach(test::tankModel());
+  const auto problem = test::valveApproach(test::tankModel());
   const auto set = planning::loadPlannerSet(test::sourceDir() / "planners" / "default.yaml");
   for (const std::string& type : planning::plannerTypes()) {
     planning::PlannerSpec spec = planning::plannerOfType(type);
@@ -63,7 +55,7 @@ TEST(Planner, EveryRegisteredPlannerSolvesTheEasyApproach) {
 }
 
 TEST(Planner, TheBarForcesADetourThatIsVerified) {
-  const auto problem = valveApproach(obstacleModel());
+  const auto problem = test::valveApproach(obstacleModel());
   const planning::ArmState a{problem.start, 0.0}, b{problem.goals.front(), 0.0};
   ASSERT_TRUE(planning::firstContactDiscrete(*problem.scene, a, b).has_value()) << "the straight way must be blocked";
   const auto r = planWith(problem, "RRTConnect", 1);
@@ -76,7 +68,7 @@ TEST(Planner, TheBarForcesADetourThatIsVerified) {
 }
 
 TEST(Planner, TheSameSeedGivesTheSamePath) {
-  const auto problem = valveApproach(obstacleModel());
+  const auto problem = test::valveApproach(obstacleModel());
   for (const char* type : {"RRTConnect", "RRT", "KPIECE1", "BKPIECE1", "LBKPIECE1", "EST", "SBL", "STRIDE", "LazyPRM"}) {
     const auto first = planWith(problem, type, 42);
     ASSERT_TRUE(first.solved()) << type;
@@ -90,7 +82,7 @@ TEST(Planner, TheSameSeedGivesTheSamePath) {
 
 TEST(Planner, ConcurrentPlanningDoesNotLeakSeeds) {
   // Two threads planning at once, each with its own seed, get what they get alone.
-  const auto problem = valveApproach(obstacleModel());
+  const auto problem = test::valveApproach(obstacleModel());
   const auto aloneA = planWith(problem, "RRTConnect", 7);
   const auto aloneB = planWith(problem, "KPIECE1", 8);
   bool allSame = true;

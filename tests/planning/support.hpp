@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/random.hpp"
+#include "planning/problem.hpp"
 #include "planning/scene.hpp"
 
 namespace panelsim::test {
@@ -23,6 +24,15 @@ inline const std::shared_ptr<const planning::CollisionModel>& tankModel() {
 
 inline planning::Scene tankScene() { return planning::Scene(tankModel(), planning::ScenePose::fromWorld(tankModel()->world())); }
 
+// The valve's approach (initial posture → pre-manipulation, jaw closed) in a world.
+inline planning::PlanningProblem valveApproach(const std::shared_ptr<const planning::CollisionModel>& model) {
+  const auto& w = model->world();
+  const planning::Scene scene(model, planning::ScenePose::fromWorld(w));
+  auto a = planning::approachProblem(scene, model::Task::Valve, "pre_manipulation", w.initialArmPosture(model::Task::Valve), 0.0,
+                                     w.bMo(model::Task::Valve));
+  return *a.problem;
+}
+
 // Uniform random joints within the limits.
 inline model::JointVector randomJoints(const model::ArmModel& arm, core::RandomStream& rng) {
   model::JointVector q(arm.dof());
@@ -33,8 +43,15 @@ inline model::JointVector randomJoints(const model::ArmModel& arm, core::RandomS
 }  // namespace panelsim::test
 
 #include <fstream>
+#include <iterator>
 
 namespace panelsim::test {
+
+// A file's whole text.
+inline std::string readText(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
 
 // A scratch folder of its own per test.
 inline std::filesystem::path scratchDir(const std::string& name) {

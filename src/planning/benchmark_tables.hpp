@@ -1,0 +1,18 @@
+#pragma once
+// The tables of a planner comparison, from its runs (benchmark.hpp): runs.csv, one row per run,
+// and summary.md, one table per problem plus the list of crashed runs.
+#include <filesystem>
+#include <vector>
+
+#include "planning/benchmark.hpp"
+
+namespace panelsim::planning {
+
+void writeRunsCsv(const std::filesystem::path& file, const std::vector<RunRecord>& runs);
+
+// Per problem and planner: success % and crashed runs over all runs; time median and p90 over the
+// runs that did not crash; medians of length, clearance and simplified length over the solved
+// runs. Then every crashed run with its reason.
+void writeSummaryMarkdown(const std::filesystem::path& file, const std::vector<RunRecord>& runs, const BenchmarkOptions& options);
+
+}  // namespace panelsim::planning
