@@ -6,9 +6,10 @@
 // How the runs are made (contained_benchmark.hpp): on the planning thread with progress sampled
 // race-free, each planner's runs in child processes so that a crash is a recorded run, each run
 // seeded from (seed, problem, planner label, run index) with a fresh setup and planner. Runs are
-// still timed: anytime planners (RRT*, Informed RRT*, BIT*, PRM, PRM*) do as many iterations as
-// the clock allows, so their numbers vary between benchmarks; planners that stop at their first
-// solution (RRTConnect, KPIECE1, ...) give the same numbers for the same seed.
+// still timed: the optimising planners (RRT*, Informed RRT*, PRM*; BIT* until its path is
+// optimal) do as many iterations as the clock allows, and PRM grows its roadmap while a thread of
+// its own looks for a solution, so their numbers vary between benchmarks; planners that stop at
+// their first solution (RRTConnect, KPIECE1, ...) give the same numbers for the same seed.
 #include <cstdint>
 #include <filesystem>
 #include <functional>

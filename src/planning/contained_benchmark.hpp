@@ -8,8 +8,8 @@
 //    status CRASH, and the other planners' runs complete.
 //  - Each run seeded from (benchmark seed, problem slug, planner label, run index) with a fresh
 //    SimpleSetup and planner, so its numbers do not depend on the planners or runs before it.
-//    Planners that stop on time (RRT*, Informed RRT*, BIT*, PRM, PRM*) still run as many
-//    iterations as the clock allows, so their numbers vary from one benchmark to the next.
+//    Planners that stop on time (RRT*, Informed RRT*, PRM*, BIT*) still run as many iterations
+//    as the clock allows, and PRM races its own solution thread, so their numbers still vary.
 // The log's "random seed" is the benchmark seed, from which every run's seed is derived. Of the
 // Request, maxTime, maxMem, runCount (at least 1), timeBetweenUpdates and simplify are used;
 // progress goes to the event callback, not stdout, and OMPL's console output is off in the runs.

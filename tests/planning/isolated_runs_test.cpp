@@ -52,7 +52,8 @@ TEST(IsolatedRuns, ACrashOrAHangIsARecordedRunAndTheNextRunsGoOn) {
   }
   EXPECT_EQ(runs[1].crash, "killed by signal 6 (Aborted)");
   EXPECT_EQ(runs[1].properties.at("crash signal INTEGER"), "6");
-  EXPECT_EQ(runs[2].crash, "killed by signal 11 (Segmentation fault)");
+  // A sanitizer catches the signal itself, reports and exits: a crash all the same.
+  EXPECT_TRUE(runs[2].crash == "killed by signal 11 (Segmentation fault)" || runs[2].crash.rfind("exited with status", 0) == 0) << runs[2].crash;
   EXPECT_EQ(runs[3].crash, "hung: no result within 1 s, killed");
   EXPECT_EQ(runs[3].properties.at("crash signal INTEGER"), "9");
   EXPECT_GE(std::stod(runs[3].properties.at("time REAL")), 1.0);

@@ -67,7 +67,7 @@ TEST(ProgressSampler, SamplesOnThePlanningThreadAtIncreasingTimesAndAtTheEnd) {
     last = t;
   }
   EXPECT_EQ(iterations(solve.progress.back()), 200);
-  EXPECT_LE(last, solve.seconds);
+  EXPECT_LE(last, solve.seconds + 1e-12);  // the same time, as written with 15 digits
 }
 
 TEST(ProgressSampler, StopsSamplingOnceAnotherThreadEvaluatesTheCondition) {
