@@ -43,7 +43,8 @@ TEST(IsolatedRuns, ACrashOrAHangIsARecordedRunAndTheNextRunsGoOn) {
   const auto event = [&](int run, const planning::PlannerRun* done) {
     events.push_back(std::to_string(run) + (done ? (done->crash.empty() ? " done" : " crashed") : " starts"));
   };
-  const auto runs = planning::runIsolated(7, runOne, 1.0, event);
+  // 3 s: a sanitizer's report of the segfault must not pass for a hang.
+  const auto runs = planning::runIsolated(7, runOne, 3.0, event);
   ASSERT_EQ(runs.size(), 7u);
   for (int run : {0, 6}) {
     EXPECT_EQ(runs[run].crash, "") << run;
@@ -54,9 +55,9 @@ TEST(IsolatedRuns, ACrashOrAHangIsARecordedRunAndTheNextRunsGoOn) {
   EXPECT_EQ(runs[1].properties.at("crash signal INTEGER"), "6");
   // A sanitizer catches the signal itself, reports and exits: a crash all the same.
   EXPECT_TRUE(runs[2].crash == "killed by signal 11 (Segmentation fault)" || runs[2].crash.rfind("exited with status", 0) == 0) << runs[2].crash;
-  EXPECT_EQ(runs[3].crash, "hung: no result within 1 s, killed");
+  EXPECT_EQ(runs[3].crash, "hung: no result within 3 s, killed");
   EXPECT_EQ(runs[3].properties.at("crash signal INTEGER"), "9");
-  EXPECT_GE(std::stod(runs[3].properties.at("time REAL")), 1.0);
+  EXPECT_GE(std::stod(runs[3].properties.at("time REAL")), 3.0);
   EXPECT_EQ(runs[4].crash, "threw: no motion validator");
   EXPECT_EQ(runs[4].properties.count("crash signal INTEGER"), 0u);
   EXPECT_EQ(runs[5].crash, "exited with status 0 before its run ended");
