@@ -48,18 +48,20 @@ class Sampler {
   }
 
  private:
-  // Sample times must differ (ompl_benchmark_statistics keys progress rows on run and time); the
-  // final sample replaces a last one it cannot follow.
+  // Sample times must differ as written (ompl_benchmark_statistics keys progress rows on run and
+  // time, and OMPL 1.5's toString keeps 6 significant digits); the final sample replaces a last
+  // one it cannot follow.
   void sample(Clock::time_point now, bool final) {
     if (properties_.empty()) return;
-    const double t = secondsBetween(start_, now);
+    const std::string written = ompl::toString(secondsBetween(start_, now));
+    const double t = std::stod(written);
     if (t <= lastTime_) {
       if (!final) return;
       samples_.pop_back();
     }
     lastTime_ = t;
     std::map<std::string, std::string> data;
-    data["time REAL"] = ompl::toString(t);
+    data["time REAL"] = written;
     for (const auto& [name, read] : properties_) data[name] = read();
     samples_.push_back(std::move(data));
   }

@@ -4,6 +4,7 @@
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/planners/prm/PRM.h>
+#include <ompl/util/String.h>
 
 #include <thread>
 
@@ -67,7 +68,7 @@ TEST(ProgressSampler, SamplesOnThePlanningThreadAtIncreasingTimesAndAtTheEnd) {
     last = t;
   }
   EXPECT_EQ(iterations(solve.progress.back()), 200);
-  EXPECT_LE(last, solve.seconds + 1e-12);  // the same time, as written with 15 digits
+  EXPECT_EQ(solve.progress.back().at("time REAL"), ompl::toString(solve.seconds));  // the same time, as written
 }
 
 TEST(ProgressSampler, StopsSamplingOnceAnotherThreadEvaluatesTheCondition) {
