@@ -17,10 +17,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 BenchmarkProblem pose(const std::shared_ptr<const CollisionModel>& model, model::Task task, const std::string& waypoint,
                       const std::string& slug) {
   const model::World& w = model->world();
-  const Scene scene(model, ScenePose::fromWorld(w));
-  const auto start = legStart(scene, task, waypoint, w.bMo(task));
-  const ApproachProblem a = start ? approachProblem(scene, task, waypoint, *start, w.initialJaw(task), w.bMo(task))
-                                  : ApproachProblem{std::nullopt, ProblemError{"no start: an earlier waypoint cannot be reached"}};
+  const ApproachProblem a = worldApproachProblem(model, task, waypoint);
   if (!a.problem) throw core::InputError({w.spec.source.string(), 0}, "", "benchmark problem " + slug + ": " + a.error->message);
   BenchmarkProblem p{slug, *a.problem};
   if (w.spec.name != "tank") p.problem.name = w.spec.name + " " + p.problem.name;
@@ -74,6 +71,14 @@ RunRecord record(const std::string& problem, const std::string& planner, int run
 }
 
 }  // namespace
+
+ApproachProblem worldApproachProblem(const std::shared_ptr<const CollisionModel>& model, model::Task task, const std::string& waypoint) {
+  const model::World& w = model->world();
+  const Scene scene(model, ScenePose::fromWorld(w));
+  const auto start = legStart(scene, task, waypoint, w.bMo(task));
+  return start ? approachProblem(scene, task, waypoint, *start, w.initialJaw(task), w.bMo(task))
+               : ApproachProblem{std::nullopt, ProblemError{"no start: an earlier waypoint cannot be reached"}};
+}
 
 std::vector<BenchmarkProblem> approachBenchmarkProblems(const std::shared_ptr<const CollisionModel>& world,
                                                         const std::shared_ptr<const CollisionModel>& hardWorld) {

@@ -27,6 +27,10 @@ struct BenchmarkProblem {
   PlanningProblem problem;
 };
 
+// The problem of reaching `waypoint` of `task` in `model`'s world as its file states it, from
+// where `panelsim plan` starts that leg (legStart), or why it cannot be posed.
+ApproachProblem worldApproachProblem(const std::shared_ptr<const CollisionModel>& model, model::Task task, const std::string& waypoint);
+
 // The approach problems of both tasks in `world` (initial posture → pre-manipulation,
 // pre-manipulation → manipulation) and the valve's initial → pre-manipulation in `hardWorld`
 // (tank_obstacle.yaml: a bar across the way). Throws core::InputError naming a problem that

@@ -13,6 +13,21 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+bool crashed(const RunRecord& r) { return !r.crash.empty(); }
+
+// Distinct values of a field, in the order they first appear.
+template <class Key>
+std::vector<std::string> firstSeen(const std::vector<RunRecord>& runs, Key key) {
+  std::vector<std::string> out;
+  for (const auto& r : runs) {
+    const std::string* value = key(r);
+    if (value && std::find(out.begin(), out.end(), *value) == out.end()) out.push_back(*value);
+  }
+  return out;
+}
+
+}  // namespace
+
 double quantile(std::vector<double> v, double q) {
   v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return std::isnan(x); }), v.end());
   if (v.empty()) return kNaN;
@@ -29,21 +44,6 @@ std::string cell(double x, const char* format) {
   std::snprintf(buffer, sizeof buffer, format, x);
   return buffer;
 }
-
-bool crashed(const RunRecord& r) { return !r.crash.empty(); }
-
-// Distinct values of a field, in the order they first appear.
-template <class Key>
-std::vector<std::string> firstSeen(const std::vector<RunRecord>& runs, Key key) {
-  std::vector<std::string> out;
-  for (const auto& r : runs) {
-    const std::string* value = key(r);
-    if (value && std::find(out.begin(), out.end(), *value) == out.end()) out.push_back(*value);
-  }
-  return out;
-}
-
-}  // namespace
 
 void writeRunsCsv(const std::filesystem::path& file, const std::vector<RunRecord>& runs) {
   std::ofstream out(file);

@@ -2,11 +2,17 @@
 // The tables of a planner comparison, from its runs (benchmark.hpp): runs.csv, one row per run,
 // and summary.md, one table per problem plus the list of crashed runs.
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "planning/benchmark.hpp"
 
 namespace panelsim::planning {
+
+// The q-quantile of the values that are not NaN (linear between order statistics), NaN if none.
+double quantile(std::vector<double> v, double q);
+// A table cell: `x` by a printf format, "–" for NaN.
+std::string cell(double x, const char* format);
 
 void writeRunsCsv(const std::filesystem::path& file, const std::vector<RunRecord>& runs);
 
