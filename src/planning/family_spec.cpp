@@ -38,20 +38,19 @@ ClutterSpec readClutter(YamlMap& e) {
   c.name = c.kind == ClutterKind::Box ? "box" : c.kind == ClutterKind::Bar ? "bar" : "cage";
   e.read("name", c.name);
   const Bound positive = Bound::positive();
+  if (c.kind != ClutterKind::Cage) {  // boxes and bars: how many, and where on the face
+    readCount(e, c.count);
+    readRange(e, "x", c.x);
+    readRange(e, "y", c.y);
+  }
   switch (c.kind) {
     case ClutterKind::Box:
-      readCount(e, c.count);
-      readRange(e, "x", c.x);
-      readRange(e, "y", c.y);
       readRange(e, "width", c.width, positive);
       readRange(e, "height", c.height, positive);
       readRange(e, "depth", c.depth, positive);
       readRange(e, "yaw", c.yaw);
       break;
     case ClutterKind::Bar:
-      readCount(e, c.count);
-      readRange(e, "x", c.x);
-      readRange(e, "y", c.y);
       readRange(e, "length", c.length, positive);
       readRange(e, "thickness", c.thickness, positive);
       readRange(e, "standoff", c.standoff, Bound::nonNegative());

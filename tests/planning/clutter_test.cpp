@@ -4,6 +4,7 @@
 
 #include "planning/benchmark.hpp"
 #include "planning/mesh_queries.hpp"
+#include "core/error.hpp"
 #include "planning/support.hpp"
 
 using namespace panelsim;

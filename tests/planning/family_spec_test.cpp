@@ -4,6 +4,7 @@
 
 #include <fstream>
 
+#include "core/error.hpp"
 #include "planning/support.hpp"
 
 using namespace panelsim;

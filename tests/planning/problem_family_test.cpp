@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/error.hpp"
 #include "planning/support.hpp"
 
 using namespace panelsim;
