@@ -126,7 +126,9 @@ FamilySample sampleFamily(const FamilySpec& family, int count, std::uint64_t see
     }
     const int index = static_cast<int>(out.problems.size());
     p.bench = {slugOf(family.name, index), *posed.problem};
-    p.bench.problem.name = family.name + " " + slugOf("", index).substr(1) + " " + p.bench.problem.name;
+    // ompl_benchmark_statistics keeps the last word of an experiment's name: one word, or
+    // Planner Arena would show every problem as "pre_manipulation".
+    p.bench.problem.name = p.bench.slug + ":" + p.approach;
     const std::optional<double> opening = p.difficulty.opening;
     p.difficulty = straightPathDifficulty(p.bench.problem);
     p.difficulty.opening = opening;

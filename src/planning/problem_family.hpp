@@ -33,7 +33,7 @@ constexpr double kStraightStep = 0.02;
 Difficulty straightPathDifficulty(const PlanningProblem& problem);
 
 struct FamilyProblem {
-  BenchmarkProblem bench;  // slug "<family>_<index>", from 000
+  BenchmarkProblem bench;  // slug "<family>_<index>" (from 000), name "<slug>:<approach>"
   int draw = 0;            // the draw it came from
   std::string approach;    // "valve_pre_manipulation"
   std::vector<std::pair<std::string, double>> parameters;  // what was sampled: "panel.x", "cage.opening", "box.count", ...

@@ -21,10 +21,10 @@ bool haveProgram(const std::string& name) { return std::system(("command -v " + 
 const char* kProblems[] = {"valve_pre_manipulation", "valve_manipulation", "hotstab_pre_manipulation", "hotstab_manipulation",
                            "obstacle_valve_pre_manipulation"};
 
-// Loads the logs in `dir` into `dir`/benchmark.db with ompl_benchmark_statistics.
-bool loadLogs(const std::filesystem::path& dir) {
+// Loads the logs of `problems` in `dir` into `dir`/benchmark.db with ompl_benchmark_statistics.
+bool loadLogs(const std::filesystem::path& dir, const std::vector<std::string>& problems = {std::begin(kProblems), std::end(kProblems)}) {
   std::string logs;
-  for (const char* p : kProblems) logs += " " + (dir / (std::string(p) + ".log")).string();
+  for (const auto& p : problems) logs += " " + (dir / (p + ".log")).string();
   std::filesystem::remove(dir / "benchmark.db");
   return std::system(("ompl_benchmark_statistics" + logs + " -d " + (dir / "benchmark.db").string() + " > /dev/null 2>&1").c_str()) == 0;
 }
@@ -95,4 +95,51 @@ TEST(BenchPlanners, ABadPlannerSetIsALocatedError) {
   const RunResult r = runPanelsim("bench-planners --planners " + set.string() + " --runs 1 --time 0.1 --out " + (scratchDir("bench_bad") / "out").string());
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("panelsim: " + set.string() + ":3: planners.RRT.goal_bais: unknown parameter of RRT"), std::string::npos) << r.output;
+}
+
+TEST(BenchPlanners, AFamilyIsSampledBenchmarkedAndItsLogsLoad) {
+  const auto dir = scratchDir("bench_planners_family");
+  std::filesystem::remove_all(dir / "out");
+  const auto set = writeFile(dir / "two.yaml", "planners:\n  RRTConnect: {}\n  fast_kpiece: {planner: KPIECE1, range: 0.7}\n");
+  const std::string family = std::string(PANELSIM_SOURCE_DIR) + "/planners/families/cage.yaml";
+  const RunResult r = runPanelsim("bench-planners --family " + family + " --problems 2 --planners " + set.string() +
+                                  " --runs 2 --time 0.5 --out " + (dir / "out").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("cage_001: valve_pre_manipulation, straight path"), std::string::npos) << r.output;
+  const std::string problems = slurp(dir / "out" / "problems.csv");
+  EXPECT_EQ(problems.rfind("slug,name,draw,approach,blocks,straight_length_rad,straight_clearance_m,straight_blocked,opening_m,", 0), 0u) << problems;
+  EXPECT_EQ(std::count(problems.begin(), problems.end(), '\n'), 3) << problems;
+  const std::string csv = slurp(dir / "out" / "runs.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 * 2 * 2) << csv;
+  EXPECT_NE(csv.find("cage_001:valve_pre_manipulation,fast_kpiece,1,"), std::string::npos) << csv;
+  const std::string md = slurp(dir / "out" / "summary.md");
+  for (const char* text : {"# Planner comparison over the family cage", "## All problems (2 problems)",
+                           "| planner | success % | crashed | time median (ms) | time p90 (ms) | simplified / straight length |",
+                           "| fast_kpiece |", "## Opening ", "None of the 8 runs crashed."}) {
+    EXPECT_NE(md.find(text), std::string::npos) << text << "\n" << md;
+  }
+  // The same seed, the same problems.
+  const RunResult again = runPanelsim("bench-planners --family " + family + " --problems 2 --planners " + set.string() +
+                                      " --runs 1 --time 0.5 --out " + (dir / "again").string());
+  ASSERT_EQ(again.status, 0) << again.output;
+  EXPECT_EQ(slurp(dir / "again" / "problems.csv"), problems);
+
+  if (!haveProgram("ompl_benchmark_statistics")) GTEST_SKIP() << "ompl_benchmark_statistics (Debian package ompl-demos) is not installed";
+  ASSERT_TRUE(loadLogs(dir / "out", {"cage_000", "cage_001"}));
+  EXPECT_EQ(query(dir / "out" / "benchmark.db", "select count(*), count(distinct experimentid) from runs"), "8 2\n");
+  EXPECT_EQ(query(dir / "out" / "benchmark.db", "select name from experiments order by name"),
+            "cage_000:valve_pre_manipulation\ncage_001:valve_pre_manipulation\n");
+}
+
+TEST(BenchPlanners, ABadFamilyIsALocatedError) {
+  const auto dir = scratchDir("bench_bad_family");
+  const auto family = writeFile(dir / "bad.yaml", "name: bad\nproblems: [valve_pre_manipulation]\nclutter:\n  - kind: tube\n");
+  const RunResult r = runPanelsim("bench-planners --family " + family.string() + " --problems 1 --out " + (dir / "out").string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("panelsim: " + family.string() + ":4: clutter.0.kind: 'tube' is not one of: box, bar, cage"), std::string::npos)
+      << r.output;
+  // A family brings its own world.
+  const RunResult both = runPanelsim("bench-planners worlds/tank.yaml --family " + family.string() + " --out " + (dir / "out").string());
+  EXPECT_EQ(both.status, 2) << both.output;
+  EXPECT_NE(both.output.find("excludes"), std::string::npos) << both.output;
 }

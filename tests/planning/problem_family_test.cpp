@@ -38,10 +38,13 @@ TEST(ProblemFamily, SampledValuesStayInTheirRangesAndReachTheCollisionWorld) {
   for (const auto& p : s.problems) {
     ASSERT_TRUE(p.difficulty.opening);
     EXPECT_GE(*p.difficulty.opening, 0.10);
-    EXPECT_LE(*p.difficulty.opening, 0.18);
+    EXPECT_LE(*p.difficulty.opening, 0.15);
     EXPECT_EQ(p.blocks, 8);
-    for (const auto& [name, value] : p.parameters)
-      if (name == "panel.yaw") EXPECT_LE(std::abs(value), 0.05);
+    for (const auto& [name, value] : p.parameters) {
+      if (name == "panel.yaw") {
+        EXPECT_LE(std::abs(value), 0.05);
+      }
+    }
     EXPECT_GE(p.bench.problem.scene->model().environmentIndex("cage_top"), 0);
   }
 }
