@@ -1,5 +1,5 @@
-# The valve behind a protective cage: a front plate 12-20 cm in front of the valve's object origin,
-# across its approach, with a square window of 10-15 cm the arm must reach through, and four
+# The valve behind a protective cage: a front plate 14-22 cm in front of the valve's object origin,
+# across its approach, with a square window of 10-13 cm the arm must reach through, and four
 # walls back to the panel. The panel sits within ±2 cm and ±3° of where worlds/tank.yaml puts it.
 # `panelsim bench-planners --family planners/families/cage.yaml` (format: planners/README.md).
 name: cage
@@ -11,8 +11,8 @@ panel_pose:
 clutter:
   - kind: cage
     around: valve
-    opening: [0.10, 0.15]
-    depth: [0.12, 0.20]
+    opening: [0.10, 0.13]
+    depth: [0.14, 0.22]
     size: 0.3
     wall: 0.01
     back: 0.05

@@ -33,7 +33,7 @@ TEST(FamilySpec, TheShippedFamiliesLoad) {
   ASSERT_EQ(cage.clutter.size(), 1u);
   EXPECT_EQ(cage.clutter[0].kind, planning::ClutterKind::Cage);
   EXPECT_DOUBLE_EQ(cage.clutter[0].opening.lo, 0.10);
-  EXPECT_DOUBLE_EQ(cage.clutter[0].opening.hi, 0.15);
+  EXPECT_DOUBLE_EQ(cage.clutter[0].opening.hi, 0.13);
   const auto clutter = planning::loadFamily(test::sourceDir() / "planners" / "families" / "clutter.yaml", test::sourceDir());
   ASSERT_EQ(clutter.approaches.size(), 2u);
   EXPECT_EQ(clutter.approaches[1].task, model::Task::HotStab);

@@ -38,7 +38,7 @@ TEST(ProblemFamily, SampledValuesStayInTheirRangesAndReachTheCollisionWorld) {
   for (const auto& p : s.problems) {
     ASSERT_TRUE(p.difficulty.opening);
     EXPECT_GE(*p.difficulty.opening, 0.10);
-    EXPECT_LE(*p.difficulty.opening, 0.15);
+    EXPECT_LE(*p.difficulty.opening, 0.13);
     EXPECT_EQ(p.blocks, 8);
     for (const auto& [name, value] : p.parameters) {
       if (name == "panel.yaw") {
