@@ -15,7 +15,8 @@ function(panelsim_layer_tests layer)
     PANELSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PANELSIM_BINARY="$<TARGET_FILE:panelsim>")
   panelsim_warnings(test_${layer})
-  gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60)
+  # The layer as a label: CI runs some layers' tests under the sanitizers (ctest -L).
+  gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${layer})
 endfunction()
 
 foreach(layer core model physics sensing control planning sim mission study)
