@@ -52,8 +52,10 @@ panelsim_layer(control  LAYERS model)
 panelsim_layer(planning LAYERS model LIBS fcl ${OMPL_LIBRARIES})
 target_include_directories(panelsim_planning SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
 panelsim_layer(sim      LAYERS physics sensing)
-panelsim_layer(mission  LAYERS control planning sim)
-panelsim_layer(study    LAYERS mission LIBS nlohmann_json::nlohmann_json)
+# mission includes one header of sim, the RobotPort interface (header only), and links no sim.
+panelsim_layer(mission  LAYERS control planning)
+panelsim_layer(trial    LAYERS mission sim)
+panelsim_layer(study    LAYERS trial LIBS nlohmann_json::nlohmann_json)
 panelsim_layer(replay   LAYERS sim LIBS nlohmann_json::nlohmann_json)
 
 file(GLOB PANELSIM_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)

@@ -30,7 +30,7 @@ model::JointVector atValve(const model::World& w) {
   R << -bMo.linear().col(1), bMo.linear().col(0), bMo.linear().col(2);
   const double offset = w.task(model::Task::Valve).waypointOffset("manipulation");
   return model::solvePoseIk(w.arm, core::poseFromRt(R, w.waypointInBase(model::Task::Valve, offset)), w.initialArmPosture(model::Task::Valve),
-                            &*w.analyticIk)
+                            &*w.robot->analyticIk)
       .q;
 }
 

@@ -20,6 +20,7 @@
 #include <tuple>
 
 #include "core/random.hpp"
+#include "model/world.hpp"
 #include "planning/planner.hpp"
 
 using namespace panelsim;
@@ -28,12 +29,12 @@ namespace {
 
 const std::shared_ptr<const planning::CollisionModel>& tank() {
   static const auto m =
-      std::make_shared<const planning::CollisionModel>(model::loadWorld(std::string(PANELSIM_SOURCE_DIR) + "/worlds/tank.yaml", PANELSIM_SOURCE_DIR));
+      std::make_shared<const planning::CollisionModel>(model::loadWorld(std::string(PANELSIM_SOURCE_DIR) + "/worlds/tank.yaml", PANELSIM_SOURCE_DIR)->robot);
   return m;
 }
 
 const planning::Scene& scene() {
-  static const planning::Scene s(tank(), planning::ScenePose::fromWorld(tank()->world()));
+  static const planning::Scene s(tank(), planning::ScenePose::fromWorld(tank()->robot()));
   return s;
 }
 
@@ -55,7 +56,7 @@ const std::vector<model::JointVector>& uniformSamples() {
 
 const planning::PlanningProblem& valveApproach() {
   static const planning::PlanningProblem p = [] {
-    const auto& w = tank()->world();
+    const auto& w = tank()->robot();
     return *planning::approachProblem(scene(), model::Task::Valve, "pre_manipulation", w.initialArmPosture(model::Task::Valve), 0.0,
                                       w.bMo(model::Task::Valve))
                 .problem;

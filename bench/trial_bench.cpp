@@ -5,10 +5,11 @@
 
 #include <chrono>
 
-#include "mission/intervention.hpp"
 #include "model/world.hpp"
+#include "trial/intervention.hpp"
 
-using namespace panelsim;
+// Not `using namespace panelsim`: its namespace trial would clash with the benchmark's name.
+namespace model = panelsim::model;
 
 namespace {
 
@@ -20,7 +21,7 @@ void trial(benchmark::State& state, const char* mode, std::vector<model::Task> t
   int failures = 0;
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
-    const mission::Intervention run = mission::runIntervention(world, tasks, seed++);
+    const panelsim::trial::Intervention run = panelsim::trial::runIntervention(world, tasks, seed++);
     wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     simulated += run.result.simulatedTime;
     failures += !run.result.success();

@@ -70,7 +70,7 @@ void BM_ControllerUpdate(benchmark::State& bench) {
   m.camera = "arm_camera";
   m.newFrame = true;
   m.detections = sensor.observe(state);
-  control::VisualKinematicController vkc(world());
+  control::VisualKinematicController vkc(world()->robot);
   vkc.initialise(m);
   m.encoders[1] += 0.05;
   for (auto _ : bench) {

@@ -18,7 +18,7 @@ function(panelsim_layer_tests layer)
   gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(layer core model physics sensing control planning sim mission study)
+foreach(layer core model physics sensing control planning sim mission trial study)
   panelsim_layer_tests(${layer})
 endforeach()
 
@@ -66,8 +66,24 @@ add_dependencies(test_cli panelsim)
 panelsim_warnings(test_cli)
 gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 60)
 
-# The layer rules of ../shared/DESIGN.md, checked on the #includes of every source file.
+# The layer rules of ../shared/DESIGN.md, checked on the #includes of every source file; and the
+# same check refusing a tree of deliberate violations (tests/layer_fixtures), each with its message.
 add_test(NAME layer_rules COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layer_rules.cmake)
+set(layer_fixture_check ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/layer_fixtures -P ${CMAKE_CURRENT_SOURCE_DIR}/layer_rules.cmake)
+foreach(case
+    "direct_truth=control/reads_the_truth.cpp: the robot's side \\(control\\) reaches the truth's model/true_state.hpp"
+    "planning_world=planning/plans_on_the_truth.cpp: the robot's side \\(planning\\) reaches the truth's model/world.hpp"
+    "transitive_deviations=mission/sneaks_a_deviation.cpp: the robot's side \\(mission\\) reaches the truth's model/deviations.hpp \\(model/harmless_looking.hpp > model/deviations.hpp\\)"
+    "sim_header=mission/runs_the_simulation.cpp: layer mission may not include sim/simulation.hpp")
+  string(FIND "${case}" "=" eq)
+  string(SUBSTRING "${case}" 0 ${eq} name)
+  math(EXPR start "${eq} + 1")
+  string(SUBSTRING "${case}" ${start} -1 expected)
+  add_test(NAME layer_rules_reject_${name} COMMAND ${layer_fixture_check})
+  set_tests_properties(layer_rules_reject_${name} PROPERTIES PASS_REGULAR_EXPRESSION "${expected}")
+endforeach()
+add_test(NAME layer_rules_fixture_port COMMAND ${layer_fixture_check})
+set_tests_properties(layer_rules_fixture_port PROPERTIES PASS_REGULAR_EXPRESSION "layer rules broken" FAIL_REGULAR_EXPRESSION "talks_to_the_port")
 
 # scripts/study_slurm.sh on a one-node Slurm that each test starts and stops (needs root and
 # Debian's slurm-wlm and munge, else skipped). One at a time: the daemons use fixed ports.

@@ -80,9 +80,10 @@ void runFamily(const BenchArgs& args) {
 
 void run(const BenchArgs& args) {
   if (!args.family.empty()) return runFamily(args);
-  const auto world = model::loadWorld(worldPath(args.world), dataDir());
+  const auto world = model::loadWorld(worldPath(args.world), dataDir())->robot;  // the scene as drawn
   const auto hard = model::loadWorld(args.hardWorld.empty() ? dataDir() / "worlds" / "tank_obstacle.yaml" : std::filesystem::path(args.hardWorld),
-                                     dataDir());
+                                     dataDir())
+                        ->robot;
   const auto planners = planning::loadPlannerSet(args.planners.empty() ? defaultPlannerSet() : std::filesystem::path(args.planners));
   const auto problems = planning::approachBenchmarkProblems(std::make_shared<const planning::CollisionModel>(world),
                                                             std::make_shared<const planning::CollisionModel>(hard));

@@ -35,7 +35,7 @@ struct Item {
 };
 
 Item restPosture(const planning::Scene& scene, model::Task task) {
-  const model::World& w = scene.model().world();
+  const model::RobotModel& w = scene.model().robot();
   Item item;
   item.junit.name = std::string("rest posture (") + model::taskName(task) + ")";
   const model::JointVector q = w.initialArmPosture(task);
@@ -52,7 +52,7 @@ Item restPosture(const planning::Scene& scene, model::Task task) {
 
 // The approach legs of a task, planned (seeded) and verified continuously.
 Item approach(const planning::Scene& scene, model::Task task, const planning::PlannerSpec& planner, const CheckArgs& args) {
-  const model::World& w = scene.model().world();
+  const model::RobotModel& w = scene.model().robot();
   Item item;
   item.junit.name = std::string("planned approach (") + model::taskName(task) + ")";
   model::JointVector start = w.initialArmPosture(task);
@@ -109,7 +109,8 @@ Item trajectory(const planning::Scene& scene, const planning::Trajectory& t) {
 }
 
 void run(const CheckArgs& args) {
-  const auto world = model::loadWorld(worldPath(args.world), dataDir());
+  // The world as its file states it: the robot model's nominal scene, without its deviations.
+  const auto world = model::loadWorld(worldPath(args.world), dataDir())->robot;
   // Bad input first: every trajectory is read (and the planner found) before anything is checked.
   std::vector<planning::Trajectory> trajectories;
   for (const auto& file : args.trajectories)
@@ -123,7 +124,7 @@ void run(const CheckArgs& args) {
     const auto start = std::chrono::steady_clock::now();
     Item item = check();
     item.junit.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    item.junit.className = "panelsim.check." + world->spec.name;
+    item.junit.className = "panelsim.check." + world->name;
     std::printf("%s %s: %s\n", item.junit.failed ? "FAIL" : "PASS", item.junit.name.c_str(),
                 item.junit.failed ? item.junit.failureMessage.c_str() : item.summary.c_str());
     items.push_back(item);
@@ -141,7 +142,7 @@ void run(const CheckArgs& args) {
   if (!args.junit.empty()) {
     std::vector<JUnitCase> cases;
     for (const auto& item : items) cases.push_back(item.junit);
-    writeJUnit(args.junit, "panelsim check " + world->spec.name, cases);
+    writeJUnit(args.junit, "panelsim check " + world->name, cases);
   }
   if (failures > 0) throw ExitStatus{1};
 }

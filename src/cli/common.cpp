@@ -5,7 +5,7 @@
 #include <limits>
 
 #include "core/error.hpp"
-#include "mission/intervention.hpp"
+#include "trial/intervention.hpp"
 
 namespace panelsim::cli {
 
@@ -35,6 +35,22 @@ std::vector<model::Override> parseSets(const std::vector<std::string>& sets) {
   return overrides;
 }
 
+CLI::Option* addFlowOption(CLI::App* command, std::string& flow) {
+  return command
+      ->add_option("--flow", flow,
+                   "project (the world's keys) or paper: the seed paper's procedure, i.e. controller.approach=direct,\n"
+                   "valve_stop=position, relocate_socket=false, track_object=true")
+      ->check(CLI::IsMember({"project", "paper"}));
+}
+
+std::vector<model::Override> flowOverrides(const std::string& flow) {
+  if (flow != "paper") return {};
+  return {{"controller.approach", "direct"},
+          {"controller.valve_stop", "position"},
+          {"controller.relocate_socket", "false"},
+          {"controller.track_object", "true"}};
+}
+
 std::vector<model::Task> tasksOf(const std::string& task) {
   std::vector<model::Task> tasks;
   if (task != "hotstab") tasks.push_back(model::Task::Valve);
@@ -59,9 +75,9 @@ CLI::Option* addSeedOption(CLI::App* command, std::uint64_t& seed, const std::st
 
 study::TrialFunction interventionTrial() {
   return [](std::shared_ptr<const model::World> world, const std::vector<model::Task>& tasks, std::uint64_t seed, double limit) {
-    mission::InterventionOptions options;
+    trial::InterventionOptions options;
     options.timeLimit = limit;
-    return mission::runIntervention(std::move(world), tasks, seed, options).result;
+    return trial::runIntervention(std::move(world), tasks, seed, options).result;
   };
 }
 

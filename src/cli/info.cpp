@@ -1,10 +1,12 @@
-// panelsim info [WORLD]: the model a world describes, and whether its task waypoints are reachable.
+// panelsim info [WORLD]: the model a world describes (its nominal scene, which the robot believes,
+// and the deviations of the truth from it), and whether its task waypoints are reachable.
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "core/error.hpp"
 #include "model/ik.hpp"
 #include "model/kinematics.hpp"
 #include "model/reach.hpp"
@@ -37,19 +39,19 @@ std::string angle(double rad) {
   return buffer;
 }
 
-void printArm(const model::World& world) {
-  const model::ArmModel& arm = world.arm;
+void printArm(const model::RobotModel& robot, const model::WorldSpec& spec) {
+  const model::ArmModel& arm = robot.arm;
   std::printf("arm: %s from %s\n", arm.name.c_str(), arm.source.c_str());
   std::printf("  chain %s → %s: %d joints%s%s; analytic IK: %s\n", arm.links[arm.baseLink].name.c_str(),
               arm.links[arm.tipLink].name.c_str(), arm.dof(), arm.gripperJoint >= 0 ? ", gripper " : "",
-              arm.gripperJoint >= 0 ? arm.joints[arm.gripperJoint].name.c_str() : "", world.analyticIk ? "yes" : "no (numeric only)");
-  std::printf("  mount on the vehicle (aMb): xyz %s, rpy %s rad\n", xyz(world.spec.arm.aMb.translation()).c_str(),
-              xyz(core::rpyFromRotation(world.spec.arm.aMb.linear())).c_str());
+              arm.gripperJoint >= 0 ? arm.joints[arm.gripperJoint].name.c_str() : "", robot.analyticIk ? "yes" : "no (numeric only)");
+  std::printf("  mount on the vehicle (aMb): xyz %s, rpy %s rad\n", xyz(robot.aMb.translation()).c_str(),
+              xyz(core::rpyFromRotation(robot.aMb.linear())).c_str());
   std::printf("  %-16s %-10s %9s %9s %8s %8s %9s\n", "joint", "type", "lower", "upper", "effort", "vel", "torque lim");
   for (int i = 0; i < arm.dof(); ++i) {
     const model::Joint& j = arm.armJoint(i);
     std::printf("  %-16s %-10s %9s %9s %6.0f N·m %4.1f r/s %6.1f N·m\n", j.name.c_str(), jointTypeName(j.type), angle(j.lower).c_str(),
-                angle(j.upper).c_str(), j.maxEffort, j.maxVelocity, world.spec.arm.torqueLimit[i]);
+                angle(j.upper).c_str(), j.maxEffort, j.maxVelocity, spec.arm.torqueLimit[i]);
   }
   if (arm.gripperJoint >= 0) {
     const model::Joint& j = arm.joints[arm.gripperJoint];
@@ -67,8 +69,7 @@ void printArm(const model::World& world) {
   for (const auto& w : arm.warnings) std::printf("  warning: %s\n", w.c_str());
 }
 
-void printScene(const model::World& world) {
-  const model::WorldSpec& s = world.spec;
+void printScene(const model::WorldSpec& s) {
   std::printf("vehicle: %s, %.0f kg + %.0f kg added mass, at world %s\n", s.vehicle.mode == model::BaseMode::Fixed ? "fixed" : "docked",
               s.vehicle.mass, s.vehicle.addedMass, xyz(s.vehicle.wMa.translation()).c_str());
   if (s.vehicle.mode == model::BaseMode::Docked)
@@ -103,26 +104,64 @@ void printScene(const model::World& world) {
               s.rates.controlHz);
 }
 
-void printTasks(const model::World& world) {
+std::string pose(const core::Pose& M) {
+  return "xyz " + xyz(M.translation()) + " m, rpy " + xyz(core::rpyFromRotation(M.linear())) + " rad";
+}
+
+// What the truth differs by from the nominal scene above (deviations: in the world file).
+void printDeviations(const model::DeviationSpec& d) {
+  std::vector<std::string> lines;
+  const auto poseLine = [&](const std::string& what, const core::Pose& M) {
+    if (!M.isApprox(core::Pose::Identity(), 0.0)) lines.push_back(what + " " + pose(M));
+  };
+  const auto number = [&](const std::string& what, double v, const char* unit) {
+    if (v != 0.0) lines.push_back(what + " " + core::formatNumber(v) + " " + unit);
+  };
+  poseLine("panel pose", d.panel);
+  poseLine("valve pose", d.valve);
+  poseLine("hot-stab pose", d.hotstab);
+  number("valve range", d.valveRange, "rad");
+  for (const auto& [name, m] : d.markers) {
+    poseLine("marker " + name + " pose", m.pose);
+    number("marker " + name + " size", m.size, "m");
+  }
+  for (const auto& [name, c] : d.cameras) {
+    number("camera " + name + " fx", c.fx, "px");
+    number("camera " + name + " fy", c.fy, "px");
+    number("camera " + name + " cx", c.cx, "px");
+    number("camera " + name + " cy", c.cy, "px");
+    number("camera " + name + " focal", c.focal, "(fraction)");
+    for (std::size_t i = 0; i < c.distortion.size(); ++i) number("camera " + name + " distortion[" + std::to_string(i) + "]", c.distortion[i], "");
+    poseLine("camera " + name + " mount", c.pose);
+  }
+  for (const auto& [name, j] : d.joints) {
+    poseLine("joint " + name + " origin", j.origin);
+    number("joint " + name + " zero", j.zero, "rad");
+  }
+  std::printf("deviations of the truth from the above (the robot believes the above):%s\n", lines.empty() ? " none" : "");
+  for (const auto& l : lines) std::printf("  %s\n", l.c_str());
+}
+
+void printTasks(const model::RobotModel& robot) {
   std::printf("task waypoints (arm base frame; reachable = IK within the joint limits):\n");
   for (const model::Task task : {model::Task::Valve, model::Task::HotStab}) {
-    const core::Pose bMo = world.bMo(task);
+    const core::Pose bMo = robot.bMo(task);
     std::printf("  %s: object at %s, initial posture", model::taskName(task), xyz(bMo.translation()).c_str());
-    for (double v : world.task(task).initialPosture) std::printf(" %.2f", v);
+    for (double v : robot.task(task).initialPosture) std::printf(" %.2f", v);
     std::printf("\n");
-    for (const auto& wp : world.task(task).waypoints) {
-      const core::Vec3 p = world.waypointInBase(task, wp.offset);
-      const model::JointVector seed = world.initialArmPosture(task);
-      const model::IkResult ik = world.analyticIk
-                                     ? model::solvePoseIk(world.arm, core::poseFromRt(bMo.linear(), p), seed, &*world.analyticIk)
-                                     : model::solvePositionIkNumeric(world.arm, p, seed[world.arm.dof() - 1], seed);
+    for (const auto& wp : robot.task(task).waypoints) {
+      const core::Vec3 p = robot.waypointInBase(task, wp.offset);
+      const model::JointVector seed = robot.initialArmPosture(task);
+      const model::IkResult ik = robot.analyticIk
+                                     ? model::solvePoseIk(robot.arm, core::poseFromRt(bMo.linear(), p), seed, &*robot.analyticIk)
+                                     : model::solvePositionIkNumeric(robot.arm, p, seed[robot.arm.dof() - 1], seed);
       std::printf("    %-17s %+.3f m → %s  ", wp.name.c_str(), wp.offset, xyz(p).c_str());
       if (!ik.solved()) {
         std::printf("UNREACHABLE (closest %.3f m away)\n", ik.positionError);
         continue;
       }
       // How far the tool axis is from the approach axis there: a 4-DOF arm cannot choose it.
-      const core::Vec3 toolZ = model::tipPose(world.arm, ik.q).linear().col(2);
+      const core::Vec3 toolZ = model::tipPose(robot.arm, ik.q).linear().col(2);
       const double misalign = std::acos(std::clamp(toolZ.dot(bMo.linear().col(2)), -1.0, 1.0));
       std::printf("reachable, q =");
       for (int i = 0; i < ik.q.size(); ++i) std::printf(" %+.3f", ik.q[i]);
@@ -131,9 +170,9 @@ void printTasks(const model::World& world) {
   }
 }
 
-void printReach(const model::World& world) {
-  const model::ReachEnvelope r = model::reachEnvelope(world.arm, 12);
-  std::printf("reach envelope (tip over a %d^%d grid of the joint limits):\n", r.gridPerJoint, world.arm.dof());
+void printReach(const model::RobotModel& robot) {
+  const model::ReachEnvelope r = model::reachEnvelope(robot.arm, 12);
+  std::printf("reach envelope (tip over a %d^%d grid of the joint limits):\n", r.gridPerJoint, robot.arm.dof());
   std::printf("  distance from the base origin %.3f to %.3f m; box %s to %s\n", r.minRadius, r.maxRadius, xyz(r.box.min()).c_str(),
               xyz(r.box.max()).c_str());
 }
@@ -149,11 +188,13 @@ void addInfoCommand(CLI::App& app) {
   addSetOption(cmd, *sets);
   cmd->callback([world, sets] {
     const auto w = model::loadWorld(worldPath(*world), dataDir(), parseSets(*sets));
-    std::printf("world: %s (%s)\n", w->spec.name.c_str(), worldPath(*world).c_str());
-    printArm(*w);
-    printScene(*w);
-    printTasks(*w);
-    printReach(*w);
+    const model::WorldFile file = model::readWorldFile(worldPath(*world), dataDir(), parseSets(*sets));
+    std::printf("world: %s (%s), as its file states it\n", w->spec.name.c_str(), worldPath(*world).c_str());
+    printArm(*w->robot, file.nominal);
+    printScene(file.nominal);
+    printDeviations(file.deviations);
+    printTasks(*w->robot);
+    printReach(*w->robot);
   });
 }
 

@@ -20,7 +20,8 @@ struct PlanArgs {
 };
 
 void run(const PlanArgs& args) {
-  const auto world = model::loadWorld(worldPath(args.world), dataDir());
+  // Planned in the scene as the world file states it: the robot model's nominal scene.
+  const auto world = model::loadWorld(worldPath(args.world), dataDir())->robot;
   const model::Task task = args.task == "valve" ? model::Task::Valve : model::Task::HotStab;
   const planning::PlannerSpec planner = findPlanner(args.planner, args.planners.empty() ? defaultPlannerSet() : std::filesystem::path(args.planners));
   const auto collision = std::make_shared<const planning::CollisionModel>(world);
@@ -44,7 +45,7 @@ void run(const PlanArgs& args) {
     throw ExitStatus{1};
   }
   const planning::PlanningProblem& problem = *approach.problem;
-  std::printf("world: %s; %s (goal region: %zu IK solution%s, jaw %.3f rad)\n", world->spec.name.c_str(), problem.name.c_str(),
+  std::printf("world: %s; %s (goal region: %zu IK solution%s, jaw %.3f rad)\n", world->name.c_str(), problem.name.c_str(),
               problem.goals.size(), problem.goals.size() == 1 ? "" : "s", problem.jaw);
   planning::PlanOptions options;
   options.timeLimit = args.time;
@@ -58,7 +59,7 @@ void run(const PlanArgs& args) {
   }
   std::printf(" in %.3f ms, simplified in %.3f ms (%llu collision checks), verified continuously in %.3f ms\n", r.planSeconds * 1e3,
               r.simplifySeconds * 1e3, static_cast<unsigned long long>(r.stateChecks), r.verifySeconds * 1e3);
-  const double speed = world->spec.controller.maxJointVelocity;
+  const double speed = world->controller.maxJointVelocity;
   const std::vector<double> times = planning::timesAlong(r.path, speed);
   std::printf("path: %zu states, length %.4f rad (joint space), clearance %.1f mm (%s), %.2f s at %.2g rad/s\n", r.path.size(), r.length,
               r.clearance * 1e3, r.closestPair.c_str(), times.back(), speed);

@@ -9,7 +9,7 @@
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "core/error.hpp"
-#include "mission/intervention.hpp"
+#include "trial/intervention.hpp"
 #include "sensing/camera_sensor.hpp"
 #include "sensing/kinematic_state.hpp"
 #include "sim/simulation.hpp"
@@ -53,7 +53,7 @@ void addRenderCommand(CLI::App& app) {
       const model::Task task = o->task == "valve" ? model::Task::Valve : model::Task::HotStab;
       detections = sensor.observe(sensing::kinematicState(*world, world->initialArmPosture(task), world->initialJaw(task)));
     } else {
-      mission::InterventionOptions options;
+      trial::InterventionOptions options;
       options.timeLimit = o->at;
       options.atEnd = [&](const sim::Simulation& sim) {
         detections = sensor.observe(sim.truth(), &sim.visibility());
@@ -61,7 +61,7 @@ void addRenderCommand(CLI::App& app) {
         std::snprintf(buffer, sizeof buffer, "t = %.2f s", sim.time());  // the trial may end before --at
         when = buffer;
       };
-      mission::runIntervention(world, tasksOf(o->task), o->seed, options);
+      trial::runIntervention(world, tasksOf(o->task), o->seed, options);
     }
     sensing::writePng(sensor.lastImage(), o->out);
     std::printf("%s: %dx%d from %s at %s, %zu marker(s) detected:", o->out.c_str(), sensor.lastImage().cols, sensor.lastImage().rows,

@@ -19,6 +19,7 @@ struct RunArgs {
   bool noVkc = false;
   std::string approach;
   std::string vision;
+  std::string flow = "project";
   std::string out = "panelsim-run";
   double timeLimit = 600.0;
   std::vector<std::string> sets;
@@ -27,7 +28,7 @@ struct RunArgs {
   std::uint64_t trial = 0;
 };
 
-void printReport(const mission::TrialResult& r) {
+void printReport(const trial::TrialResult& r) {
   std::printf("%-8s %-26s %8s %8s  %s\n", "task", "phase", "start s", "end s", "outcome");
   for (const auto& p : r.phases) std::printf("%-8s %-26s %8.2f %8.2f  %s%s\n", p.task.c_str(), p.name.c_str(), p.start, p.end, p.ok ? "ok" : "FAILED: ", p.reason.c_str());
   std::printf("\nend-effector at the waypoints (true minus believed, true minus target):\n");
@@ -87,6 +88,7 @@ void addRunCommand(CLI::App& app) {
   auto* noVkc = cmd->add_flag("--no-vkc", a->noVkc, "Switch the visual kinematic controller off: the joints are the encoders' readings");
   auto* approach = cmd->add_option("--approach", a->approach, "planned (OMPL path on the estimated scene) or direct (Cartesian servo); default: the world's")
                        ->check(CLI::IsMember({"planned", "direct"}));
+  auto* flow = addFlowOption(cmd, a->flow);
   auto* vision = cmd->add_option("--vision", a->vision, "image, corners or ideal; default: the world's vision.mode")->check(CLI::IsMember({"image", "corners", "ideal"}));
   auto* limit = cmd->add_option("--time-limit", a->timeLimit, "Simulated seconds before the trial is stopped")->check(CLI::PositiveNumber);
   cmd->add_option("--out", a->out, "Output folder (default: panelsim-run)");
@@ -98,15 +100,17 @@ void addRunCommand(CLI::App& app) {
   from->needs(trial);
   trial->needs(from);
   // The study decides all of these for its trial.
-  for (CLI::Option* o : {world, task, seed, noVkc, approach, vision, limit}) from->excludes(o);
+  for (CLI::Option* o : {world, task, seed, noVkc, approach, flow, vision, limit}) from->excludes(o);
   from->excludes("--set");
   cmd->callback([a] {
     if (!a->from.empty()) return runStudyTrial(*a);
     TrialSetup setup;
-    setup.overrides = parseSets(a->sets);
+    setup.overrides = flowOverrides(a->flow);  // first: --set and the options below win over it
+    for (const auto& o : parseSets(a->sets)) setup.overrides.push_back(o);
     if (a->noVkc) setup.overrides.emplace_back("controller.visual_kinematic_controller", "false");
     if (!a->approach.empty()) setup.overrides.emplace_back("controller.approach", a->approach);
     if (!a->vision.empty()) setup.overrides.emplace_back("vision.mode", a->vision);
+    setup.flow = a->flow;
     setup.world = worldPath(a->world);
     setup.tasks = tasksOf(a->task);
     setup.seed = a->seed;

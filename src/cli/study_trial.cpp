@@ -67,7 +67,7 @@ StudyTrial loadStudyTrial(const std::filesystem::path& dir, std::uint64_t index)
   return t;
 }
 
-nlohmann::json studyEntry(const StudyTrial& t, const mission::TrialResult* result, const std::string& error, double wallTime) {
+nlohmann::json studyEntry(const StudyTrial& t, const trial::TrialResult* result, const std::string& error, double wallTime) {
   study::TrialRow row;
   if (result) {
     row = study::rowFromResult(t.index, t.setup.seed, t.factorValues, *result);

@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/trial_run.hpp"
-#include "mission/trial_result.hpp"
+#include "trial/trial_result.hpp"
 #include "study/study_spec.hpp"
 
 namespace panelsim::cli {
@@ -33,7 +33,7 @@ StudyTrial loadStudyTrial(const std::filesystem::path& dir, std::uint64_t index)
 
 // trial.json's "study" entry: the folder, the trial, and the run's row by trials.csv's column
 // names. `error` is what the trial threw, when it did (the study records that as status error).
-nlohmann::json studyEntry(const StudyTrial& trial, const mission::TrialResult* result, const std::string& error, double wallTime);
+nlohmann::json studyEntry(const StudyTrial& trial, const trial::TrialResult* result, const std::string& error, double wallTime);
 
 // An InputError located at the study's row, naming the first column where this run differs.
 void checkReproduced(const StudyTrial& trial, const nlohmann::json& entry);

@@ -12,7 +12,12 @@
 namespace panelsim::cli {
 namespace {
 
-nlohmann::json toJson(const mission::TrialResult& r, const TrialSetup& setup, const model::World& world) {
+nlohmann::json poseJson(const core::Pose& M) {
+  const core::Vec3 t = M.translation(), rpy = core::rpyFromRotation(M.linear());
+  return {{"xyz", {t.x(), t.y(), t.z()}}, {"rpy", {rpy.x(), rpy.y(), rpy.z()}}};
+}
+
+nlohmann::json toJson(const trial::TrialResult& r, const TrialSetup& setup, const model::World& world) {
   nlohmann::json j;
   j["world"] = setup.world.string();
   j["overrides"] = nlohmann::json::array();
@@ -21,7 +26,16 @@ nlohmann::json toJson(const mission::TrialResult& r, const TrialSetup& setup, co
   j["seed"] = r.seed;
   j["success"] = r.success();
   j["simulated_time_s"] = r.simulatedTime;
-  j["visual_kinematic_controller"] = world.spec.controller.visualKinematicController;
+  j["visual_kinematic_controller"] = world.robot->controller.visualKinematicController;
+  j["flow"] = setup.flow;
+  j["sensors"] = world.spec.sensors == model::SensorsMode::Ideal ? "ideal" : "realistic";
+  // Each device on the panel as drawn (what the robot believes) and as it truly is.
+  j["devices"] = nlohmann::json::array();
+  for (const model::Task t : setup.tasks) {
+    j["devices"].push_back({{"task", model::taskName(t)}, {"nominal_pMo", poseJson(world.robot->pMo(t))}, {"true_pMo", poseJson(world.pMo(t))}});
+  }
+  j["object_beliefs"] = nlohmann::json::array();
+  for (const auto& b : r.objectBeliefs) j["object_beliefs"].push_back({{"task", b.task}, {"time_s", b.time}, {"bMo", poseJson(b.bMo)}});
   j["tasks"] = nlohmann::json::array();
   for (const auto& t : r.tasks) {
     j["tasks"].push_back({{"task", t.task}, {"success", t.success}, {"failed_phase", t.failedPhase}, {"reason", t.reason}, {"duration_s", t.duration}});
@@ -49,7 +63,7 @@ TrialRun runTrial(const TrialSetup& setup, const std::filesystem::path& out, con
   TrialRun run;
   run.world = model::loadWorld(setup.world, dataDir(), setup.overrides);
   std::filesystem::create_directories(out);
-  mission::InterventionOptions options;
+  trial::InterventionOptions options;
   options.timeLimit = setup.timeLimit;
   options.record = true;
   if (!banner.empty()) {
@@ -58,7 +72,7 @@ TrialRun runTrial(const TrialSetup& setup, const std::filesystem::path& out, con
       std::fprintf(stderr, "[%7.2f s] %-8s %-26s %s%s\n", p.end, p.task.c_str(), p.name.c_str(), p.ok ? "ok" : "FAILED: ", p.reason.c_str());
     };
   }
-  run.intervention = mission::runIntervention(run.world, setup.tasks, setup.seed, options);
+  run.intervention = trial::runIntervention(run.world, setup.tasks, setup.seed, options);
   run.wallTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   run.trial = toJson(run.intervention.result, setup, *run.world);
   return run;

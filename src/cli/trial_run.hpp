@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "mission/intervention.hpp"
+#include "trial/intervention.hpp"
 #include "model/world.hpp"
 
 namespace panelsim::cli {
@@ -21,11 +21,12 @@ struct TrialSetup {
   std::vector<model::Task> tasks;
   std::uint64_t seed = 1;
   double timeLimit = 600.0;
+  std::string flow = "project";  // --flow, for trial.json (its keys are among the overrides)
 };
 
 struct TrialRun {
   std::shared_ptr<const model::World> world;
-  mission::Intervention intervention;
+  trial::Intervention intervention;
   double wallTime = 0.0;   // s, loading the world and running the trial
   nlohmann::json trial;    // what trial.json holds
 };

@@ -6,16 +6,21 @@
 // wrist value would spin the gripper); any further redundancy goes to the preferred posture
 // through the null space. Works on the robot's belief of its joints, never on the truth.
 #include "model/arm_model.hpp"
+#include "model/world_spec.hpp"
 
 namespace panelsim::control {
 
+// The servo's tuning, from the robot's controller.* keys (their defaults live in ControllerSpec).
 struct CartesianGains {
-  double gain = 0.5;            // 1/s on the translation error
-  double tolerance = 0.02;      // m: the waypoint counts as reached within it
-  double damping = 0.02;        // m: damping of the pseudo-inverse near singularities
-  double maxJointVelocity = 0.5;  // rad/s, every joint (the largest is scaled down to it)
-  double nullSpaceGain = 0.5;   // 1/s toward the preferred posture
-  double limitMargin = 0.02;    // rad: no motion further into a limit closer than this
+  double gain;              // 1/s on the translation error
+  double tolerance;         // m: the waypoint counts as reached within it
+  double damping;           // m: damping of the pseudo-inverse near singularities
+  double maxJointVelocity;  // rad/s, every joint (the largest is scaled down to it)
+  double nullSpaceGain;     // 1/s toward the preferred posture
+  double limitMargin;       // rad: no motion further into a limit closer than this
+  static CartesianGains of(const model::ControllerSpec& c) {
+    return {c.cartesianGain, c.waypointTolerance, c.damping, c.maxJointVelocity, c.nullSpaceGain, c.limitMargin};
+  }
 };
 
 struct CartesianStep {

@@ -5,19 +5,19 @@
 
 namespace panelsim::control {
 
-ObjectPoseService::ObjectPoseService(std::shared_ptr<const model::World> world) : world_(std::move(world)) {}
+ObjectPoseService::ObjectPoseService(std::shared_ptr<const model::RobotModel> robot) : robot_(std::move(robot)) {}
 
 void ObjectPoseService::start(model::Task task) {
   const std::string object = model::taskName(task);
-  for (const auto& k : world_->spec.markers) {
+  for (const auto& k : robot_->markers) {
     if (k.object != object) continue;
     marker_ = k.name;
-    kMo_ = k.pose.inverse() * world_->pMo(task);
+    kMo_ = k.pose.inverse() * robot_->pMo(task);
     running_ = true;
     estimate_.reset();
     return;
   }
-  throw core::InputError({world_->spec.source.string(), 0}, "markers", "no marker locates the " + object);
+  throw core::InputError({robot_->source.string(), 0}, "markers", "no marker locates the " + object);
 }
 
 bool ObjectPoseService::update(const model::Measurements& m, const std::string& camera, const core::Pose& bMc, const model::JointVector& q) {
@@ -28,7 +28,7 @@ bool ObjectPoseService::update(const model::Measurements& m, const std::string& 
     e.time = m.time;
     e.cMo = d.cMm * kMo_;
     e.bMo = bMc * e.cMo;
-    e.eMo = model::tipPose(world_->arm, q).inverse() * e.bMo;
+    e.eMo = model::tipPose(robot_->arm, q).inverse() * e.bMo;
     estimate_ = e;
     return true;
   }

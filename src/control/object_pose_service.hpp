@@ -1,7 +1,7 @@
 #pragma once
 // The object pose service of the seed paper: the valve's or the connector's pose from the marker
 // beside it, seen by the same camera and detector as the gripper marker.
-//   cMo = cMk · kMo     kMo = pMk⁻¹ · pMo from the world file (marker and device on the panel)
+//   cMo = cMk · kMo     kMo = pMk⁻¹ · pMo as drawn (the robot model: marker and device on the panel)
 //   bMo = bMc · cMo     with the visual kinematic controller's bMc
 //   eMo = DK(q̂)⁻¹ · bMo with the controller's joint estimates q̂
 // Started for one task and stopped on request: the paper stops it before the manipulation
@@ -11,7 +11,7 @@
 #include <string>
 
 #include "model/messages.hpp"
-#include "model/world.hpp"
+#include "model/robot_model.hpp"
 
 namespace panelsim::control {
 
@@ -22,9 +22,9 @@ struct ObjectEstimate {
 
 class ObjectPoseService {
  public:
-  explicit ObjectPoseService(std::shared_ptr<const model::World> world);
+  explicit ObjectPoseService(std::shared_ptr<const model::RobotModel> robot);
 
-  // Starts locating the task's object (its estimate starts afresh). An InputError when the world
+  // Starts locating the task's object (its estimate starts afresh). An InputError when the robot model
   // has no marker that locates it.
   void start(model::Task task);
   void stop() { running_ = false; }
@@ -37,7 +37,7 @@ class ObjectPoseService {
   const std::optional<ObjectEstimate>& estimate() const { return estimate_; }
 
  private:
-  std::shared_ptr<const model::World> world_;
+  std::shared_ptr<const model::RobotModel> robot_;
   bool running_ = false;
   std::string marker_;
   core::Pose kMo_;

@@ -6,28 +6,31 @@
 
 namespace panelsim::control {
 
-VisualKinematicController::VisualKinematicController(std::shared_ptr<const model::World> world, const std::string& marker,
+VisualKinematicController::VisualKinematicController(std::shared_ptr<const model::RobotModel> robot, const std::string& marker)
+    : VisualKinematicController(robot, marker, VisualControllerOptions::of(robot->controller)) {}
+
+VisualKinematicController::VisualKinematicController(std::shared_ptr<const model::RobotModel> robot, const std::string& marker,
                                                      VisualControllerOptions options)
-    : world_(std::move(world)), options_(options), marker_(marker) {
-  for (const auto& m : world_->spec.markers) {
+    : robot_(std::move(robot)), options_(options), marker_(marker) {
+  for (const auto& m : robot_->markers) {
     if (m.name != marker) continue;
-    link_ = world_->arm.linkIndex(m.attachedTo);
+    link_ = robot_->arm.linkIndex(m.attachedTo);
     lMm_ = m.pose;
   }
   if (link_ < 0) {
-    throw core::InputError({world_->spec.source.string(), 0}, "markers." + marker, "the visual kinematic controller needs a marker on an arm link");
+    throw core::InputError({robot_->source.string(), 0}, "markers." + marker, "the visual kinematic controller needs a marker on an arm link");
   }
-  q_ = model::JointVector::Zero(world_->arm.dof());
+  q_ = model::JointVector::Zero(robot_->arm.dof());
 }
 
 core::Pose VisualKinematicController::cMe(const core::Pose& cMm, double jaw) const {
   // eMl depends on the jaw only (the marker's link hangs below the wrist), but is evaluated at the
   // estimates so that a marker on any link is handled.
-  const core::Pose eMl = model::tipPose(world_->arm, q_).inverse() * model::linkPose(world_->arm, q_, jaw, link_);
+  const core::Pose eMl = model::tipPose(robot_->arm, q_).inverse() * model::linkPose(robot_->arm, q_, jaw, link_);
   return cMm * (eMl * lMm_).inverse();
 }
 
-core::Pose VisualKinematicController::bMe() const { return model::tipPose(world_->arm, q_); }
+core::Pose VisualKinematicController::bMe() const { return model::tipPose(robot_->arm, q_); }
 
 const model::MarkerDetection* VisualKinematicController::findDetection(const model::Measurements& m) const {
   if (!m.newFrame) return nullptr;
@@ -79,8 +82,8 @@ void VisualKinematicController::update(const model::Measurements& m) {
     lastStatus_ = CorrectionStatus::Jump;
     return;
   }
-  const auto* analytic = world_->analyticIk ? &*world_->analyticIk : nullptr;
-  const model::IkResult ik = model::solvePoseIk(world_->arm, bMeSeen, q_, analytic);
+  const auto* analytic = robot_->analyticIk ? &*robot_->analyticIk : nullptr;
+  const model::IkResult ik = model::solvePoseIk(robot_->arm, bMeSeen, q_, analytic);
   if (!ik.solved()) {
     lastStatus_ = CorrectionStatus::Unreachable;
     return;

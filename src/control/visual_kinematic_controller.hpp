@@ -4,7 +4,7 @@
 // readings are replaced by the joints the marker says the arm has.
 //
 //   cMe = cMm · mMe(α)        mMe(α) = (eMl(α) · lMm)⁻¹, l the link that carries the marker
-//                             (part4_jaw2: it moves with the jaw opening α), lMm from the world file
+//                             (part4_jaw2: it moves with the jaw opening α), lMm as drawn (the robot model)
 //   initialise:  bMc = bMe · cMe⁻¹      bMe = DK(encoders), in a posture where the marker is seen,
 //                                       while the arm is known to be calibrated
 //   every later detection:  bMe = bMc · cMe,  q = IK(bMe),  the joint estimates become q
@@ -17,17 +17,19 @@
 #include <string>
 
 #include "model/messages.hpp"
-#include "model/world.hpp"
+#include "model/robot_model.hpp"
 
 namespace panelsim::control {
 
+// From the robot's controller.vkc_* keys (their defaults live in ControllerSpec).
 struct VisualControllerOptions {
   // m: a detection whose bMe lies farther than this from the dead-reckoned bMe is ignored
   // (0: none is, as in the paper).
-  double maxJump = 0.0;
+  double maxJump;
   // Fraction of the correction applied at each detection (1: the estimates are replaced, as in
   // the paper; less blends them toward the visual joints).
-  double blend = 1.0;
+  double blend;
+  static VisualControllerOptions of(const model::ControllerSpec& c) { return {c.vkcMaxJump, c.vkcBlend}; }
 };
 
 // What happened to the last detection of the marker.
@@ -35,9 +37,10 @@ enum class CorrectionStatus { None, Applied, Unreachable, Jump, NotInitialised }
 
 class VisualKinematicController {
  public:
-  // The controller for the marker `marker` (attached to an arm link; an InputError otherwise).
-  VisualKinematicController(std::shared_ptr<const model::World> world, const std::string& marker = "gripper",
-                            VisualControllerOptions options = {});
+  // The controller for the marker `marker` (attached to an arm link; an InputError otherwise),
+  // tuned by the robot model's controller keys.
+  explicit VisualKinematicController(std::shared_ptr<const model::RobotModel> robot, const std::string& marker = "gripper");
+  VisualKinematicController(std::shared_ptr<const model::RobotModel> robot, const std::string& marker, VisualControllerOptions options);
 
   // bMc = bMe · cMe⁻¹ from the encoders and a detection of the marker in `m`: call it while the
   // arm is calibrated. False, and nothing changes, when `m` has no such detection.
@@ -65,7 +68,7 @@ class VisualKinematicController {
   const model::MarkerDetection* findDetection(const model::Measurements& m) const;
   void deadReckon(const model::Measurements& m);
 
-  std::shared_ptr<const model::World> world_;
+  std::shared_ptr<const model::RobotModel> robot_;
   VisualControllerOptions options_;
   std::string marker_;
   int link_ = -1;

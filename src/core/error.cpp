@@ -19,7 +19,7 @@ std::string compose(const SourceLocation& where, const std::string& keyPath, con
 }  // namespace
 
 InputError::InputError(const SourceLocation& where, const std::string& keyPath, const std::string& message)
-    : std::runtime_error(compose(where, keyPath, message)) {}
+    : std::runtime_error(compose(where, keyPath, message)), keyPath_(keyPath), reason_(message) {}
 
 std::string formatNumber(double value) {
   char buffer[32];

@@ -18,6 +18,11 @@ class InputError : public std::runtime_error {
   // what() is "file:line: key.path: message", leaving out the parts that are empty.
   InputError(const SourceLocation& where, const std::string& keyPath, const std::string& message);
   explicit InputError(const std::string& message) : InputError({}, "", message) {}
+  const std::string& keyPath() const { return keyPath_; }
+  const std::string& reason() const { return reason_; }  // the message without location and key path
+
+ private:
+  std::string keyPath_, reason_;
 };
 
 // Formats a number for messages: shortest form that reads back the same ("0.1", "1e-06", "nan").

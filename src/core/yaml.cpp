@@ -223,7 +223,9 @@ void YamlMap::read(const std::string& key, std::vector<double>& out, Bound bound
 }
 
 void YamlMap::read(const std::string& key, Vec3& out, Bound bound) {
-  std::vector<double> v;
+  // Starts from the current value, so that {index: number} edits one component of a vector the
+  // file does not write out ("panel.pose.rpy.2" as a study factor).
+  std::vector<double> v{out.x(), out.y(), out.z()};
   read(key, v, bound);
   if (!has(key)) return;
   if (v.size() != 3) throw error(key, "expected a list of 3 numbers, got " + std::to_string(v.size()));

@@ -23,20 +23,15 @@ model::JointVector jointStep(const model::JointVector& q, const model::JointVect
   return qdot;
 }
 
-constexpr double kJointGain = 2.0;         // 1/s, joint-space motions
-// rad: a path point (or a posture) counts as reached; the visual estimates scatter by ~0.01 rad.
-constexpr double kPathTolerance = 0.03;
-constexpr double kStall = 0.001;           // m of progress per second below which a push has stalled
-
 }  // namespace
 
-Executive::Executive(sim::RobotPort& port, RobotController& robot, const model::World& world, double timeLimit,
+Executive::Executive(sim::RobotPort& port, RobotController& robot, const model::RobotModel& robotModel, double timeLimit,
                      std::function<void(const PhaseRecord&)> onPhase)
-    : port_(port), robot_(robot), world_(world), timeLimit_(timeLimit), onPhase_(std::move(onPhase)) {
+    : port_(port), robot_(robot), model_(robotModel), timeLimit_(timeLimit), onPhase_(std::move(onPhase)) {
   robot_.update(port_.measurements());
-  wristHold_ = robot_.joints()[world_.arm.dof() - 1];
+  wristHold_ = robot_.joints()[model_.arm.dof() - 1];
   gripper_ = 0.0;
-  lastCommands_.jointVelocity = model::JointVector::Zero(world_.arm.dof());
+  lastCommands_.jointVelocity = model::JointVector::Zero(model_.arm.dof());
   lastCommands_.gripper = gripper_;
 }
 
@@ -44,7 +39,7 @@ void Executive::beginTask(model::Task task) {
   task_ = task;
   taskStart_ = phases_.size();
   located_ = false;
-  wristHold_ = robot_.joints()[world_.arm.dof() - 1];
+  wristHold_ = robot_.joints()[model_.arm.dof() - 1];
 }
 
 const PhaseRecord* Executive::failure() const {
@@ -69,7 +64,7 @@ bool Executive::end(bool ok, const std::string& reason) {
   p.ok = ok;
   p.reason = reason;
   if (onPhase_) onPhase_(p);
-  if (!ok) tick(model::JointVector::Zero(world_.arm.dof()));  // stop the arm
+  if (!ok) tick(model::JointVector::Zero(model_.arm.dof()));  // stop the arm
   return ok;
 }
 
@@ -109,6 +104,13 @@ void Executive::tick(const model::JointVector& qdot) {
   phaseReported_ = true;
   port_.tick();
   robot_.update(port_.measurements());
+  // Tracking: each new estimate of a running object service becomes the target (after locating).
+  const auto& e = robot_.objects().estimate();
+  if (model_.controller.trackObject && robot_.objects().running() && lastEstimate_ >= 0.0 && e && e->time > lastEstimate_) {
+    bMo_ = e->bMo;
+    lastEstimate_ = e->time;
+    beliefs_.push_back({taskName(), port_.time(), bMo_});
+  }
 }
 
 sim::Telemetry Executive::telemetry(const model::Commands& commands) const {
@@ -118,7 +120,7 @@ sim::Telemetry Executive::telemetry(const model::Commands& commands) const {
 }
 
 core::Vec3 Executive::waypoint(const std::string& name) const {
-  return bMo_ * core::Vec3(0.0, 0.0, world_.task(task_).waypointOffset(name));
+  return bMo_ * core::Vec3(0.0, 0.0, model_.task(task_).waypointOffset(name));
 }
 
 bool Executive::initialiseVisualController() {
@@ -126,13 +128,13 @@ bool Executive::initialiseVisualController() {
   const double start = port_.time();
   std::string why;
   while (!robot_.vkc().initialise(port_.measurements())) {
-    if (timedOut(start, 2.0, why)) return end(false, "the gripper marker was not seen to calibrate bMc (" + why + ")");
-    tick(model::JointVector::Zero(world_.arm.dof()));
+    if (timedOut(start, model_.controller.initialiseTimeout, why)) return end(false, "the gripper marker was not seen to calibrate bMc (" + why + ")");
+    tick(model::JointVector::Zero(model_.arm.dof()));
   }
   return end(true);
 }
 
-bool Executive::locateObject(const std::string& phase, double seconds) {
+bool Executive::locateObject(const std::string& phase) {
   begin(phase);
   robot_.objects().start(task_);
   port_.setObjectDetection(true);
@@ -142,11 +144,12 @@ bool Executive::locateObject(const std::string& phase, double seconds) {
   Eigen::Vector4d quaternions = Eigen::Vector4d::Zero();
   int n = 0;
   std::string why;
-  while (first < 0.0 || port_.time() - first < seconds || n < 3) {
-    if (timedOut(start, seconds + 5.0, why)) {
+  const model::ControllerSpec& c = model_.controller;
+  while (first < 0.0 || port_.time() - first < c.locateTime || n < c.locateSightings) {
+    if (timedOut(start, c.locateTime + c.locateTimeout, why)) {
       return end(false, n ? "too few sightings of the object marker (" + std::to_string(n) + ")" : "the object marker was not seen (" + why + ")");
     }
-    tick(model::JointVector::Zero(world_.arm.dof()));
+    tick(model::JointVector::Zero(model_.arm.dof()));
     const auto& e = robot_.objects().estimate();
     if (!e || e->time == last) continue;
     last = e->time;
@@ -160,11 +163,14 @@ bool Executive::locateObject(const std::string& phase, double seconds) {
   }
   bMo_ = core::poseFromRt(Eigen::Quaterniond(quaternions.normalized()).toRotationMatrix(), sum / n);
   located_ = true;
+  lastEstimate_ = last;
+  beliefs_.push_back({taskName(), port_.time(), bMo_});
   return end(true);
 }
 
 void Executive::stopObjectService() {
   begin("stop_object_service");
+  lastEstimate_ = -1.0;
   robot_.objects().stop();
   port_.setObjectDetection(false);
   end(true);
@@ -172,34 +178,37 @@ void Executive::stopObjectService() {
 
 bool Executive::reachWaypoint(const std::string& phase, const std::string& name, double tolerance, bool stallExit) {
   begin(phase);
-  const core::Vec3 target = waypoint(name);
+  core::Vec3 target = waypoint(name);
   target_ = target;
   // A waypoint beyond the arm fails at once, rather than after the servo has pushed at the joint
   // limits until its timeout. (Within the tolerance of it is near enough: the servo stops there.
   // A push that ends on a stall aims past where it will stop, so its target may lie beyond.)
   if (!stallExit) {
     const model::IkResult ik =
-        world_.analyticIk ? model::solvePoseIk(world_.arm, core::poseFromRt(bMo_.linear(), target), robot_.joints(), &*world_.analyticIk)
-                          : model::solvePositionIkNumeric(world_.arm, target, wristHold_, robot_.joints());
+        model_.analyticIk ? model::solvePoseIk(model_.arm, core::poseFromRt(bMo_.linear(), target), robot_.joints(), &*model_.analyticIk)
+                          : model::solvePositionIkNumeric(model_.arm, target, wristHold_, robot_.joints());
     if (!ik.solved() && ik.positionError > tolerance) {
       return end(false, format("out of reach (believed): the arm's nearest point is %.1f cm from it", 100.0 * ik.positionError));
     }
   }
   const double start = port_.time();
+  const model::ControllerSpec& c = model_.controller;
   double best = INFINITY, bestTime = start;
   std::string why;
   while (true) {
+    target = waypoint(name);  // the object's estimate moves while it is tracked (controller.track_object)
+    target_ = target;
     const double distance = (target - robot_.endEffector()).norm();
-    if (distance < best - kStall) {
+    if (distance < best - c.stallProgress) {
       best = distance;
       bestTime = port_.time();
     }
-    const bool stalled = stallExit && port_.time() - bestTime > 1.0;
+    const bool stalled = stallExit && port_.time() - bestTime > c.stallTime;
     if (distance < tolerance || stalled) {
       port_.waypointReached(taskName(), name, robot_.endEffector());
       return end(true);
     }
-    if (timedOut(start, world_.spec.controller.waypointTimeout, why)) {
+    if (timedOut(start, model_.controller.waypointTimeout, why)) {
       return end(false, format("still %.1f cm away (believed): ", 100.0 * distance) + why);
     }
     tick(robot_.cartesian().step(robot_.joints(), target, wristHold_).qdot);
@@ -211,14 +220,15 @@ bool Executive::followPath(const std::string& phase, const std::vector<model::Jo
   const double start = port_.time();
   std::string why;
   for (std::size_t k = 1; k < path.size(); ++k) {
-    while ((path[k] - robot_.joints()).cwiseAbs().maxCoeff() > kPathTolerance) {
-      if (timedOut(start, 2.0 * world_.spec.controller.waypointTimeout, why)) {
+    const model::ControllerSpec& c = model_.controller;
+    while ((path[k] - robot_.joints()).cwiseAbs().maxCoeff() > c.pathTolerance) {
+      if (timedOut(start, c.pathTimeout, why)) {
         return end(false, "path point " + std::to_string(k) + " of " + std::to_string(path.size() - 1) + ": " + why);
       }
-      tick(jointStep(robot_.joints(), path[k], kJointGain, world_.spec.controller.maxJointVelocity));
+      tick(jointStep(robot_.joints(), path[k], c.jointGain, c.maxJointVelocity));
     }
   }
-  wristHold_ = path.back()[world_.arm.dof() - 1];
+  wristHold_ = path.back()[model_.arm.dof() - 1];
   return end(true);
 }
 
@@ -229,6 +239,7 @@ bool Executive::moveToPosture(const std::string& phase, const model::JointVector
 bool Executive::moveGripper(const std::string& phase, double command) {
   begin(phase);
   gripper_ = command;
+  const model::ControllerSpec& c = model_.controller;
   const core::Vec3 hold = robot_.endEffector();
   const double start = port_.time();
   double reference = robot_.jaw(), referenceTime = start;
@@ -236,30 +247,31 @@ bool Executive::moveGripper(const std::string& phase, double command) {
   // Done when the jaw has settled: open, closed, or stopped on what it holds.
   while (true) {
     tick(robot_.cartesian().step(robot_.joints(), hold, wristHold_).qdot);
-    if (std::abs(robot_.jaw() - reference) > 0.002) {
+    if (std::abs(robot_.jaw() - reference) > c.gripperSettleMotion) {
       reference = robot_.jaw();
       referenceTime = port_.time();
-    } else if (port_.time() - referenceTime >= 0.3 && port_.time() - start >= 0.3) {
+    } else if (port_.time() - referenceTime >= c.gripperSettleTime && port_.time() - start >= c.gripperSettleTime) {
       return end(true);
     }
-    if (timedOut(start, 5.0, why)) return end(false, "the jaw did not settle: " + why);
+    if (timedOut(start, c.gripperTimeout, why)) return end(false, "the jaw did not settle: " + why);
   }
 }
 
 bool Executive::turnWrist(const std::string& phase, double velocity, bool byCurrent, double stopAngle, double limitAngle) {
   begin(phase);
-  const int wrist = world_.arm.dof() - 1;
+  const int wrist = model_.arm.dof() - 1;
   const core::Vec3 hold = robot_.endEffector();
   const double start = port_.time();
-  const double threshold = world_.spec.controller.currentThreshold;
-  const double timeout = std::abs(limitAngle - robot_.joints()[wrist]) / std::abs(velocity) + 5.0;
+  const model::ControllerSpec& c = model_.controller;
+  const double threshold = c.currentThreshold;
+  const double timeout = std::abs(limitAngle - robot_.joints()[wrist]) / std::abs(velocity) + c.turnTimeoutMargin;
   const auto past = [&](double angle) { return velocity > 0 ? robot_.joints()[wrist] >= angle : robot_.joints()[wrist] <= angle; };
   int above = 0;
   std::string why;
   while (true) {
-    // Three ticks in a row over the threshold, after the start-up transient, count as the stop.
+    // Ticks in a row over the threshold, after the start-up transient, count as the stop.
     above = std::abs(port_.measurements().currents[wrist]) > threshold ? above + 1 : 0;
-    const bool done = byCurrent ? (above >= 3 && port_.time() - start > 0.2) : past(stopAngle);
+    const bool done = byCurrent ? (above >= c.currentTicks && port_.time() - start > c.currentDelay) : past(stopAngle);
     if (done) {
       wristHold_ = robot_.joints()[wrist];
       return end(true);

@@ -10,8 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "mission/object_belief.hpp"
+#include "mission/phase_record.hpp"
 #include "mission/robot_controller.hpp"
-#include "mission/trial_result.hpp"
 #include "sim/robot_port.hpp"
 
 namespace panelsim::mission {
@@ -19,7 +20,7 @@ namespace panelsim::mission {
 class Executive {
  public:
   // `onPhase` (optional) hears of every phase as it ends: progress for the user.
-  Executive(sim::RobotPort& port, RobotController& robot, const model::World& world, double timeLimit,
+  Executive(sim::RobotPort& port, RobotController& robot, const model::RobotModel& robotModel, double timeLimit,
             std::function<void(const PhaseRecord&)> onPhase = {});
 
   void beginTask(model::Task task);
@@ -30,8 +31,9 @@ class Executive {
   // --- steps ---
   // Waits for a detection of the gripper marker and calibrates bMc with it.
   bool initialiseVisualController();
-  // Starts the object service and averages its estimates over `seconds` of frames: bMo.
-  bool locateObject(const std::string& phase, double seconds);
+  // Starts the object service and averages its estimates over controller.locate_time of frames:
+  // bMo. With controller.track_object, each later estimate replaces it until the service stops.
+  bool locateObject(const std::string& phase);
   void stopObjectService();
   // A step that takes no simulated time (planning runs between ticks): recorded as a phase.
   bool recordInstant(const std::string& phase, bool ok, const std::string& reason = "");
@@ -55,6 +57,8 @@ class Executive {
   void abort(const std::string& reason);
 
   const core::Pose& believedObject() const { return bMo_; }
+  // Every belief of an object's pose the robot acted on, in order.
+  const std::vector<ObjectBelief>& objectBeliefs() const { return beliefs_; }
   std::string taskName() const { return model::taskName(task_); }
 
  private:
@@ -69,7 +73,7 @@ class Executive {
 
   sim::RobotPort& port_;
   RobotController& robot_;
-  const model::World& world_;
+  const model::RobotModel& model_;
   double timeLimit_;
   std::function<void(const PhaseRecord&)> onPhase_;
   model::Task task_ = model::Task::Valve;
@@ -79,6 +83,8 @@ class Executive {
   core::Pose bMo_ = core::Pose::Identity();
   bool located_ = false;                 // bMo_ holds this task's located object
   std::optional<core::Vec3> target_;     // the waypoint being servoed to
+  double lastEstimate_ = -1.0;  // s: time of the estimate bMo_ comes from (-1: not tracking one)
+  std::vector<ObjectBelief> beliefs_;
   model::Commands lastCommands_;  // the commands of the last tick, still in force
   bool phaseReported_ = false;    // the current phase has a telemetry row
   std::vector<PhaseRecord> phases_;

@@ -5,15 +5,9 @@
 namespace panelsim::mission {
 namespace {
 
-// s of frames over which the object's pose estimates are averaged.
-constexpr double kLocateSeconds = 1.0;
-// m: the plug push ends on a stall, not near the target: on a docked base the vehicle gives way
-// as the arm pushes, and stopping within the usual tolerance leaves the connector short of its seat.
-constexpr double kPushTolerance = 0.001;
-
 bool approach(model::Task task, ProcedureContext& c) {
   Executive& x = c.executive;
-  const model::ControllerSpec& spec = c.world.spec.controller;
+  const model::ControllerSpec& spec = c.model.controller;
   const double tolerance = spec.waypointTolerance;
   if (spec.approach == model::ApproachMode::Planned) {
     planning::ApproachRequest request;
@@ -36,15 +30,15 @@ bool approach(model::Task task, ProcedureContext& c) {
 
 bool valve(ProcedureContext& c) {
   Executive& x = c.executive;
-  const model::ControllerSpec& spec = c.world.spec.controller;
+  const model::ControllerSpec& spec = c.model.controller;
   const double tolerance = spec.waypointTolerance;
-  const int wrist = c.world.arm.dof() - 1;
+  const int wrist = c.model.arm.dof() - 1;
   if (!x.moveGripper("open_gripper", spec.valveGripper)) return false;
   x.stopObjectService();
   if (!x.reachWaypoint("reach_manipulation", "manipulation", spec.manipulationTolerance)) return false;
   const double start = c.robot.joints()[wrist];
   const bool byCurrent = spec.valveStop == model::ValveStopMode::Current;
-  const double range = c.world.spec.panel.valve.range;
+  const double range = c.model.panel.valveRange;
   if (!x.turnWrist("turn_right", spec.wristVelocity, byCurrent, start + range, spec.rightLimit)) return false;
   if (!x.turnWrist("turn_left", -spec.wristVelocity, byCurrent, start, spec.leftLimit)) return false;
   return x.reachWaypoint("back_to_pre_manipulation", "pre_manipulation", tolerance);
@@ -52,7 +46,7 @@ bool valve(ProcedureContext& c) {
 
 bool hotstab(ProcedureContext& c) {
   Executive& x = c.executive;
-  const model::ControllerSpec& spec = c.world.spec.controller;
+  const model::ControllerSpec& spec = c.model.controller;
   const double tolerance = spec.waypointTolerance;
   if (!x.moveGripper("open_gripper", spec.hotstabGripper)) return false;
   x.stopObjectService();
@@ -60,12 +54,12 @@ bool hotstab(ProcedureContext& c) {
   if (!x.moveGripper("close_gripper", 0.0)) return false;
   if (!x.reachWaypoint("unplug", "unplug", spec.manipulationTolerance)) return false;
   if (spec.relocateSocket) {
-    if (!x.locateObject("relocate_socket", kLocateSeconds)) return false;
+    if (!x.locateObject("relocate_socket")) return false;
     x.stopObjectService();
   }
   // Plug 1 cm deeper than the grasp to push the connector past its detent: done when it gets
   // there or stalls against the seat (the referee judges whether it is home).
-  if (!x.reachWaypoint("plug", "plug", kPushTolerance, true)) return false;
+  if (!x.reachWaypoint("plug", "plug", spec.pushTolerance, true)) return false;
   if (!x.moveGripper("release", 1.0)) return false;
   return x.reachWaypoint("back_to_pre_manipulation", "pre_manipulation", tolerance);
 }
@@ -77,10 +71,10 @@ bool runProcedure(model::Task task, bool firstTask, ProcedureContext& c) {
   x.beginTask(task);
   if (firstTask) {
     if (!x.initialiseVisualController()) return false;
-  } else if (!x.moveToPosture("move_to_initial_posture", c.world.initialArmPosture(task))) {
+  } else if (!x.moveToPosture("move_to_initial_posture", c.model.initialArmPosture(task))) {
     return false;
   }
-  if (!x.locateObject("locate_object", kLocateSeconds)) return false;
+  if (!x.locateObject("locate_object")) return false;
   if (!approach(task, c)) return false;
   return task == model::Task::Valve ? valve(c) : hotstab(c);
 }

@@ -24,7 +24,7 @@ namespace panelsim::mission {
 struct ProcedureContext {
   Executive& executive;
   RobotController& robot;
-  const model::World& world;
+  const model::RobotModel& model;  // the robot's model of the arm and the scene
   std::shared_ptr<const planning::CollisionModel> collisions;  // for planned approaches
   std::uint64_t seed;
 };

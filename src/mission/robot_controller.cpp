@@ -5,15 +5,6 @@
 namespace panelsim::mission {
 namespace {
 
-control::CartesianGains gainsOf(const model::ControllerSpec& c) {
-  control::CartesianGains g;
-  g.gain = c.cartesianGain;
-  g.tolerance = c.waypointTolerance;
-  g.damping = c.damping;
-  g.maxJointVelocity = c.maxJointVelocity;
-  return g;
-}
-
 model::JointVector vectorOf(const std::vector<double>& v) {
   model::JointVector q(static_cast<int>(v.size()));
   for (std::size_t i = 0; i < v.size(); ++i) q[static_cast<int>(i)] = v[i];
@@ -22,13 +13,13 @@ model::JointVector vectorOf(const std::vector<double>& v) {
 
 }  // namespace
 
-RobotController::RobotController(std::shared_ptr<const model::World> world)
-    : world_(world),
-      vkcEnabled_(world->spec.controller.visualKinematicController),
-      vkc_(world),
-      objects_(world),
-      cartesian_(world->arm, gainsOf(world->spec.controller), vectorOf(world->spec.controller.preferredPosture)),
-      encoders_(model::JointVector::Zero(world->arm.dof())) {}
+RobotController::RobotController(std::shared_ptr<const model::RobotModel> robotModel)
+    : model_(robotModel),
+      vkcEnabled_(robotModel->controller.visualKinematicController),
+      vkc_(robotModel),
+      objects_(robotModel),
+      cartesian_(robotModel->arm, control::CartesianGains::of(robotModel->controller), vectorOf(robotModel->controller.preferredPosture)),
+      encoders_(model::JointVector::Zero(robotModel->arm.dof())) {}
 
 void RobotController::update(const model::Measurements& m) {
   encoders_ = m.encoders;
@@ -41,6 +32,6 @@ const model::JointVector& RobotController::joints() const {
   return vkcEnabled_ && vkc_.initialised() ? vkc_.joints() : encoders_;
 }
 
-core::Vec3 RobotController::endEffector() const { return model::tipPose(world_->arm, joints()).translation(); }
+core::Vec3 RobotController::endEffector() const { return model::tipPose(model_->arm, joints()).translation(); }
 
 }  // namespace panelsim::mission

@@ -14,7 +14,7 @@ namespace panelsim::mission {
 
 class RobotController {
  public:
-  explicit RobotController(std::shared_ptr<const model::World> world);
+  explicit RobotController(std::shared_ptr<const model::RobotModel> robotModel);
 
   // Every control tick, with the tick's measurements.
   void update(const model::Measurements& m);
@@ -30,7 +30,7 @@ class RobotController {
   bool vkcEnabled() const { return vkcEnabled_; }
 
  private:
-  std::shared_ptr<const model::World> world_;
+  std::shared_ptr<const model::RobotModel> model_;
   bool vkcEnabled_;
   control::VisualKinematicController vkc_;
   control::ObjectPoseService objects_;

@@ -1,5 +1,6 @@
 // Reading world files (the schema is documented in worlds/README.md) and compiling them into the
 // constant World model.
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -10,17 +11,6 @@ namespace panelsim::model {
 
 using core::Bound;
 using core::YamlMap;
-
-const char* taskName(Task task) { return task == Task::Valve ? "valve" : "hotstab"; }
-
-JointVector World::initialArmPosture(Task t) const {
-  const auto& p = task(t).initialPosture;
-  JointVector q(arm.dof());
-  for (int i = 0; i < arm.dof(); ++i) q[i] = p[i];
-  return q;
-}
-
-double World::initialJaw(Task t) const { return task(t).initialPosture[arm.dof()]; }
 
 namespace {
 
@@ -359,9 +349,27 @@ void readController(YamlMap m, ControllerSpec& c, Locations& where) {
   m.read("cartesian_gain", c.cartesianGain, Bound::positive());
   m.read("waypoint_tolerance", c.waypointTolerance, Bound::positive());
   m.read("manipulation_tolerance", c.manipulationTolerance, Bound::positive());
+  m.read("push_tolerance", c.pushTolerance, Bound::positive());
+  m.read("stall_progress", c.stallProgress, Bound::positive());
+  m.read("stall_time", c.stallTime, Bound::positive());
   m.read("waypoint_timeout", c.waypointTimeout, Bound::positive());
   m.read("max_joint_velocity", c.maxJointVelocity, Bound::positive());
   m.read("damping", c.damping, Bound::nonNegative());
+  m.read("null_space_gain", c.nullSpaceGain, Bound::nonNegative());
+  m.read("limit_margin", c.limitMargin, Bound::range(0.0, 0.5));
+  m.read("joint_gain", c.jointGain, Bound::positive());
+  m.read("path_tolerance", c.pathTolerance, Bound::positive());
+  m.read("path_timeout", c.pathTimeout, Bound::positive());
+  m.read("vkc_max_jump", c.vkcMaxJump, Bound::nonNegative());
+  m.read("vkc_blend", c.vkcBlend, Bound{0.0, 1.0, true});
+  m.read("initialise_timeout", c.initialiseTimeout, Bound::positive());
+  m.read("locate_time", c.locateTime, Bound::positive());
+  m.read("locate_sightings", c.locateSightings, Bound::range(1.0, 1e6));
+  m.read("locate_timeout", c.locateTimeout, Bound::positive());
+  m.read("track_object", c.trackObject);
+  m.read("gripper_settle_motion", c.gripperSettleMotion, Bound::positive());
+  m.read("gripper_settle_time", c.gripperSettleTime, Bound::positive());
+  m.read("gripper_timeout", c.gripperTimeout, Bound::positive());
   where[m.keyPath("preferred_posture")] = m.location("preferred_posture");
   m.read("preferred_posture", c.preferredPosture);
   m.read("visual_kinematic_controller", c.visualKinematicController);
@@ -374,6 +382,9 @@ void readController(YamlMap m, ControllerSpec& c, Locations& where) {
   m.read("right_limit", c.rightLimit);
   m.read("left_limit", c.leftLimit);
   m.read("current_threshold", c.currentThreshold, Bound::positive());
+  m.read("current_ticks", c.currentTicks, Bound::range(1.0, 1e6));
+  m.read("current_delay", c.currentDelay, Bound::nonNegative());
+  m.read("turn_timeout_margin", c.turnTimeoutMargin, Bound::positive());
   m.read("valve_gripper", c.valveGripper, Bound::range(0.0, 1.0));
   m.read("hotstab_gripper", c.hotstabGripper, Bound::range(0.0, 1.0));
   m.finish();
@@ -407,7 +418,7 @@ void readPhysics(YamlMap m, PhysicsSpec& p) {
   m.finish();
 }
 
-void readRoot(YamlMap root, WorldSpec& w, Locations& where) {
+void readRoot(YamlMap root, WorldSpec& w, DeviationSpec& deviations, Locations& where) {
   root.read("name", w.name);
   YamlMap rates = root.map("rates");
   rates.read("physics_hz", w.rates.physicsHz, Bound::range(100.0, 100000.0));
@@ -430,7 +441,14 @@ void readRoot(YamlMap root, WorldSpec& w, Locations& where) {
     throw perturbation.error(w.perturbation.sinusoids.empty() ? "table" : "sinusoids",
                              "a wrench cannot move a fixed vehicle: set vehicle.mode: docked, or perturbation.kind: displacement");
   }
+  root.readChoice<SensorsMode>("sensors", w.sensors, {{"realistic", SensorsMode::Realistic}, {"ideal", SensorsMode::Ideal}});
   readArm(root.map("arm"), w.arm, where);
+  if (w.sensors == SensorsMode::Ideal) {
+    YamlMap encoders = root.map("arm").map("encoders");
+    for (const char* key : {"noise", "resolution", "current_noise"}) {
+      if (encoders.has(key)) throw encoders.error(key, "is given but sensors is ideal (noiseless): leave one of them out");
+    }
+  }
   readNamed(root.map("cameras"), w.cameras, [](YamlMap m, CameraSpec& c) { readCamera(std::move(m), c); });
   readNamed(root.map("markers"), w.markers, [&](YamlMap m, MarkerSpec& k) { readMarker(std::move(m), k, where); });
   readVision(root.map("vision"), w.vision);
@@ -444,7 +462,31 @@ void readRoot(YamlMap root, WorldSpec& w, Locations& where) {
   referee.read("joint_limit_tolerance", w.referee.jointLimitTolerance, Bound::nonNegative());
   referee.finish();
   readPhysics(root.map("physics"), w.physics);
+  // Last: deviations name the markers and cameras read above.
+  readDeviations(root.map("deviations"), w, deviations, where);
   root.finish();
+}
+
+// Runs a load step; an error about an overridden key (or a map on its way to one) is the
+// override's, not the file's: the nodes an override adds have no line of their own.
+template <class F>
+auto overridden(const std::vector<Override>& overrides, F&& step) {
+  try {
+    return step();
+  } catch (const core::InputError& e) {
+    // "a.b[1]" and "a.b.1" name the same element.
+    const auto dotted = [](std::string path) {
+      for (char& ch : path) ch = ch == '[' ? '.' : ch;
+      path.erase(std::remove(path.begin(), path.end(), ']'), path.end());
+      return path;
+    };
+    const auto under = [](const std::string& path, const std::string& prefix) { return path == prefix || path.rfind(prefix + ".", 0) == 0; };
+    const std::string key = dotted(e.keyPath());
+    for (const auto& [path, value] : overrides) {
+      if (!key.empty() && (under(key, path) || under(path, key))) throw core::InputError({"override " + path + "=" + value, 0}, e.keyPath(), e.reason());
+    }
+    throw;
+  }
 }
 
 YamlMap openWithOverrides(const std::filesystem::path& file, const std::vector<Override>& overrides) {
@@ -514,43 +556,63 @@ auto located(const Locations& where, const std::string& key, F&& step) {
   }
 }
 
-std::shared_ptr<const World> compile(WorldSpec spec, const Locations& where) {
-  auto world = std::make_shared<World>();
-  world->arm = located(where, "arm.urdf", [&] { return loadArmModel(spec.arm.urdf, spec.arm.baseLink, spec.arm.tipLink, MeshPolicy::Require); });
-  checkAgainstArm(spec, world->arm, where);
-  world->analyticIk = SlewPlanarIk::fromModel(world->arm);
-  world->panelMesh = located(where, "panel.mesh", [&] { return loadMesh(spec.panel.mesh); });
-  world->valveMesh = located(where, "panel.valve.mesh", [&] { return loadMesh(spec.panel.valve.mesh); });
-  world->connectorMesh = located(where, "panel.hotstab.connector_mesh", [&] { return loadMesh(spec.panel.hotstab.connectorMesh); });
-  world->socketMesh = located(where, "panel.hotstab.socket_mesh", [&] { return loadMesh(spec.panel.hotstab.socketMesh); });
-  world->vehicleMesh = located(where, "vehicle.mesh", [&] { return loadMesh(spec.vehicle.mesh); });
-  for (std::size_t i = 0; i < spec.panel.obstacles.size(); ++i) {
-    const std::string key = "panel.obstacles." + std::to_string(i) + ".mesh";
-    world->obstacleMeshes.push_back(located(where, key, [&] { return loadMesh(spec.panel.obstacles[i].mesh); }));
+std::shared_ptr<const World> compile(WorldSpec nominal, DeviationSpec deviations, const Locations& where) {
+  if (nominal.sensors == SensorsMode::Ideal) {
+    nominal.arm.encoders.noise = 0.0;
+    nominal.arm.encoders.resolution = 0.0;
+    nominal.arm.encoders.currentNoise = 0.0;
   }
-  world->spec = std::move(spec);
+  ArmModel designed =
+      located(where, "arm.urdf", [&] { return loadArmModel(nominal.arm.urdf, nominal.arm.baseLink, nominal.arm.tipLink, MeshPolicy::Require); });
+  checkAgainstArm(nominal, designed, where);
+  SceneMeshes meshes;
+  meshes.panel = located(where, "panel.mesh", [&] { return loadMesh(nominal.panel.mesh); });
+  meshes.valve = located(where, "panel.valve.mesh", [&] { return loadMesh(nominal.panel.valve.mesh); });
+  meshes.connector = located(where, "panel.hotstab.connector_mesh", [&] { return loadMesh(nominal.panel.hotstab.connectorMesh); });
+  meshes.socket = located(where, "panel.hotstab.socket_mesh", [&] { return loadMesh(nominal.panel.hotstab.socketMesh); });
+  meshes.vehicle = located(where, "vehicle.mesh", [&] { return loadMesh(nominal.vehicle.mesh); });
+  for (std::size_t i = 0; i < nominal.panel.obstacles.size(); ++i) {
+    const std::string key = "panel.obstacles." + std::to_string(i) + ".mesh";
+    meshes.obstacles.push_back(located(where, key, [&] { return loadMesh(nominal.panel.obstacles[i].mesh); }));
+  }
+  auto world = std::make_shared<World>();
+  world->spec = applyDeviations(nominal, deviations);
+  world->arm = asBuilt(designed, deviations, where);
+  world->deviations = std::move(deviations);
+  world->panelMesh = meshes.panel;
+  world->valveMesh = meshes.valve;
+  world->connectorMesh = meshes.connector;
+  world->socketMesh = meshes.socket;
+  world->vehicleMesh = meshes.vehicle;
+  world->obstacleMeshes = meshes.obstacles;
+  world->robot = std::make_shared<const RobotModel>(makeRobotModel(nominal, std::move(designed), std::move(meshes)));
   return world;
 }
 
 }  // namespace
 
-WorldSpec readWorldSpec(const std::filesystem::path& file, const std::filesystem::path& dataDir, const std::vector<Override>& overrides) {
-  WorldSpec w = defaultWorldSpec(dataDir);
-  w.source = file;
+WorldFile readWorldFile(const std::filesystem::path& file, const std::filesystem::path& dataDir, const std::vector<Override>& overrides) {
+  WorldFile out{defaultWorldSpec(dataDir), {}};
+  out.nominal.source = file;
   Locations where;
-  readRoot(openWithOverrides(file, overrides), w, where);
-  return w;
+  overridden(overrides, [&] { readRoot(openWithOverrides(file, overrides), out.nominal, out.deviations, where); });
+  return out;
 }
 
 std::shared_ptr<const World> loadWorld(const std::filesystem::path& file, const std::filesystem::path& dataDir,
                                        const std::vector<Override>& overrides) {
   WorldSpec w = defaultWorldSpec(dataDir);
   w.source = file;
+  DeviationSpec deviations;
   Locations where;
-  readRoot(openWithOverrides(file, overrides), w, where);
-  return compile(std::move(w), where);
+  return overridden(overrides, [&] {
+    readRoot(openWithOverrides(file, overrides), w, deviations, where);
+    return compile(std::move(w), std::move(deviations), where);
+  });
 }
 
-std::shared_ptr<const World> compileWorld(WorldSpec spec) { return compile(std::move(spec), {}); }
+std::shared_ptr<const World> compileWorld(WorldSpec nominal, DeviationSpec deviations) {
+  return compile(std::move(nominal), std::move(deviations), {});
+}
 
 }  // namespace panelsim::model

@@ -153,16 +153,25 @@ struct PerturbationSpec {
   bool active() const { return !sinusoids.empty() || !table.empty(); }
 };
 
+// The arm's joint sensors. The ARM5E's are not published (its slew, shoulder and elbow are driven
+// by linear actuators whose position sensing is undocumented), so the realistic defaults are stated
+// assumptions (worlds/README.md): a 12-bit absolute magnetic encoder per joint (AS5045 class),
+// a third of a count of noise for its transition noise and the linkages' play, and a Hall-effect
+// current sense with about 1% of its 5 A scale of noise. `sensors: ideal` makes all three zero.
 struct EncoderSpec {
   std::vector<double> offset{0.0, 0.0, 0.0, 0.0};  // rad, per arm joint: miscalibration
   std::vector<double> drift{0.0, 0.0, 0.0, 0.0};   // rad/s
-  double noise = 0.0;                              // rad, standard deviation
-  double resolution = 0.0;                         // rad per count (0: none)
+  double noise = 0.0005;                           // rad, standard deviation (0.03°)
+  double resolution = 2.0 * 3.141592653589793 / 4096.0;  // rad per count (12 bits a turn; 0: none)
   // s: when the offset appears (0: from the start). Later than 0 models an arm that is calibrated
   // when the visual controller initialises and loses its calibration afterwards (a slipped joint).
   double offsetTime = 0.0;
-  double currentNoise = 0.0;                       // A, standard deviation of each joint current
+  double currentNoise = 0.05;                      // A, standard deviation of each joint current
 };
+
+// realistic: the joint sensors of EncoderSpec as written; ideal: noiseless and not quantised
+// (the offsets and drifts, which are miscalibration, still apply).
+enum class SensorsMode { Realistic, Ideal };
 
 struct ArmSpec {
   std::filesystem::path urdf;  // default: worlds/robots/arm5e.urdf
@@ -299,17 +308,51 @@ enum class ValveStopMode { Current, Position };
 // planned on the robot's estimate of the scene, or by the Cartesian servo straight there.
 enum class ApproachMode { Planned, Direct };
 
+// The robot's tuning: its controllers' gains and the thresholds and timeouts of its procedures
+// (src/control, src/mission), all reachable as controller.* keys (worlds/README.md).
 struct ControllerSpec {
   double cartesianGain = 0.5;      // 1/s on the translation error
   double waypointTolerance = 0.02; // m (UJI: 1.5–3 cm), for pre-manipulation and back to it
   // m: for the waypoints where the gripper works (manipulation, unplug, plug). Stopping 2 cm short
   // along the approach would leave the jaws barely over the handle.
   double manipulationTolerance = 0.005;
+  // m: the plug push ends on a stall, not near its target: on a docked base the vehicle gives way
+  // as the arm pushes, and stopping within the usual tolerance leaves the connector short of its seat.
+  double pushTolerance = 0.001;
+  // A push has stalled when the end-effector has come less than stallProgress (m) nearer its
+  // target in stallTime (s).
+  double stallProgress = 0.001;
+  double stallTime = 1.0;
   double waypointTimeout = 30.0;   // s of simulated time per waypoint
   double maxJointVelocity = 0.5;   // rad/s
   double damping = 0.02;           // of the pseudo-inverse
+  double nullSpaceGain = 0.5;      // 1/s toward the preferred posture, in the servo's null space
+  double limitMargin = 0.02;       // rad: the servo moves no joint further into a limit closer than this
   std::vector<double> preferredPosture{0.0, 0.78, 0.78, 1.57};
+  // Joint-space motions (a planned path, the next task's initial posture): P gain, and the rad
+  // within which a path point counts as reached (the visual estimates scatter by ~0.01 rad).
+  double jointGain = 2.0;          // 1/s
+  double pathTolerance = 0.03;     // rad
+  double pathTimeout = 60.0;       // s for a whole path
   bool visualKinematicController = true;
+  // Filtering of the visual kinematic controller beyond the paper (0 and 1: the published method).
+  double vkcMaxJump = 0.0;  // m: a detection whose bMe lies farther from the dead-reckoned one is ignored (0: none is)
+  double vkcBlend = 1.0;    // fraction of each correction applied (1: the joints are replaced, as in the paper)
+  double initialiseTimeout = 2.0;  // s to see the gripper marker and calibrate bMc
+  // Locating an object: its estimates averaged over locateTime s of frames and at least
+  // locateSightings of them, within locateTime + locateTimeout s.
+  double locateTime = 1.0;
+  int locateSightings = 3;
+  double locateTimeout = 5.0;
+  // While the object service runs after locating (up to stop_object_service), each new estimate
+  // becomes the robot's target (the paper's service, which keeps estimating); off, the located
+  // average is held.
+  bool trackObject = false;
+  // The gripper has settled when the jaw has moved less than gripperSettleMotion (rad) for
+  // gripperSettleTime (s); it must within gripperTimeout (s).
+  double gripperSettleMotion = 0.002;
+  double gripperSettleTime = 0.3;
+  double gripperTimeout = 5.0;
   // Hot-stab: locate the socket again once the connector is out, before plugging it back (the
   // hand and connector are then clear of its marker). The paper locates it once, before
   // manipulation; on a swaying base that estimate goes stale and the connector misses the funnel.
@@ -329,6 +372,12 @@ struct ControllerSpec {
   // 2 N·m/A) lies between turning the valve (under 1 A, a docked base's sway included) and its
   // end stop (7.5 A).
   double currentThreshold = 2.0;
+  // The current stop: currentTicks control ticks in a row above the threshold, after the first
+  // currentDelay s of the turn (its start-up transient). A turn may take the time to its limit at
+  // wristVelocity plus turnTimeoutMargin s.
+  int currentTicks = 3;
+  double currentDelay = 0.2;
+  double turnTimeoutMargin = 5.0;
   // Gripper commands, 0 closed to 1 open.
   double valveGripper = 0.5;
   double hotstabGripper = 1.0;  // fully open: the 30 mm handle passes between the jaws (FACTS: 0.8–1.0)
@@ -391,6 +440,7 @@ struct WorldSpec {
   std::string name = "tank";
   std::filesystem::path source;  // the world file, for messages ("" for the built-in default)
   RatesSpec rates;
+  SensorsMode sensors = SensorsMode::Realistic;
   PanelSpec panel;
   VehicleSpec vehicle;
   CurrentSpec current;

@@ -16,7 +16,7 @@
 
 #include <BulletDynamics/Featherstone/btMultiBodyPoint2Point.h>
 
-#include "model/messages.hpp"
+#include "model/true_state.hpp"
 #include "physics/device_body.hpp"
 #include "physics/vehicle_arm.hpp"
 

@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "model/messages.hpp"
+#include "model/true_state.hpp"
 #include "model/world.hpp"
 
 namespace panelsim::physics {

@@ -16,11 +16,11 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 BenchmarkProblem pose(const std::shared_ptr<const CollisionModel>& model, model::Task task, const std::string& waypoint,
                       const std::string& slug) {
-  const model::World& w = model->world();
+  const model::RobotModel& w = model->robot();
   const ApproachProblem a = worldApproachProblem(model, task, waypoint);
-  if (!a.problem) throw core::InputError({w.spec.source.string(), 0}, "", "benchmark problem " + slug + ": " + a.error->message);
+  if (!a.problem) throw core::InputError({w.source.string(), 0}, "", "benchmark problem " + slug + ": " + a.error->message);
   BenchmarkProblem p{slug, *a.problem};
-  if (w.spec.name != "tank") p.problem.name = w.spec.name + " " + p.problem.name;
+  if (w.name != "tank") p.problem.name = w.name + " " + p.problem.name;
   return p;
 }
 
@@ -73,7 +73,7 @@ RunRecord record(const std::string& problem, const std::string& planner, int run
 }  // namespace
 
 ApproachProblem worldApproachProblem(const std::shared_ptr<const CollisionModel>& model, model::Task task, const std::string& waypoint) {
-  const model::World& w = model->world();
+  const model::RobotModel& w = model->robot();
   const Scene scene(model, ScenePose::fromWorld(w));
   const auto start = legStart(scene, task, waypoint, w.bMo(task));
   return start ? approachProblem(scene, task, waypoint, *start, w.initialJaw(task), w.bMo(task))

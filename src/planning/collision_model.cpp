@@ -91,8 +91,8 @@ bool ArmBody::moves() const {
   return false;
 }
 
-CollisionModel::CollisionModel(std::shared_ptr<const model::World> world) : world_(std::move(world)), kinematics_(world_->arm) {
-  const model::ArmModel& arm = world_->arm;
+CollisionModel::CollisionModel(std::shared_ptr<const model::RobotModel> robot) : robot_(std::move(robot)), kinematics_(robot_->arm) {
+  const model::ArmModel& arm = robot_->arm;
   const int wrist = arm.dof() > 0 ? arm.armJoint(arm.dof() - 1).childLink : -1;
   for (std::size_t l = 0; l < arm.links.size(); ++l) {
     if (arm.links[l].collisions.empty()) continue;
@@ -120,14 +120,14 @@ CollisionModel::CollisionModel(std::shared_ptr<const model::World> world) : worl
     environment_.push_back(std::move(e));
   };
   const core::Pose I = core::Pose::Identity();
-  addEnvironment("panel", Mount::Panel, I, world_->panelMesh);
-  addEnvironment("valve", Mount::Valve, I, world_->valveMesh);
-  addEnvironment("hotstab_connector", Mount::HotStab, I, world_->connectorMesh);
-  addEnvironment("hotstab_socket", Mount::HotStab, I, world_->socketMesh);
-  addEnvironment("vehicle", Mount::Vehicle, I, world_->vehicleMesh);
-  for (std::size_t i = 0; i < world_->obstacleMeshes.size(); ++i) {
-    const model::ObstacleSpec& o = world_->spec.panel.obstacles[i];
-    addEnvironment(o.name, Mount::Panel, o.pMx, world_->obstacleMeshes[i]);
+  addEnvironment("panel", Mount::Panel, I, robot_->panelMesh);
+  addEnvironment("valve", Mount::Valve, I, robot_->valveMesh);
+  addEnvironment("hotstab_connector", Mount::HotStab, I, robot_->connectorMesh);
+  addEnvironment("hotstab_socket", Mount::HotStab, I, robot_->socketMesh);
+  addEnvironment("vehicle", Mount::Vehicle, I, robot_->vehicleMesh);
+  for (std::size_t i = 0; i < robot_->obstacleMeshes.size(); ++i) {
+    const model::ObstacleSpec& o = robot_->panel.obstacles[i];
+    addEnvironment(o.name, Mount::Panel, o.pMx, robot_->obstacleMeshes[i]);
   }
 
   // Environment pairs first, the bodies nearest the tip first: they meet the panel most often.
@@ -166,7 +166,7 @@ CollisionModel::CollisionModel(std::shared_ptr<const model::World> world) : worl
 bool CollisionModel::alwaysInContact(int a, int b) const {
   constexpr int kSamples = 256;
   core::RandomStream rng(1, "allowed collision matrix");
-  const model::ArmModel& arm = world_->arm;
+  const model::ArmModel& arm = robot_->arm;
   std::array<core::Pose, kMaxLinks> bMl;
   const fcl::CollisionRequestd request;
   for (int k = 0; k < kSamples; ++k) {

@@ -1,6 +1,7 @@
 #pragma once
-// The collision geometry of a world, compiled once and then shared read-only by every scene,
-// planner and thread (as model::World is): one FCL BVH model per arm link and per body of the
+// The collision geometry of the robot's model of a world (the arm and the scene as drawn: planning
+// never sees the truth), compiled once and then shared read-only by every scene, planner and
+// thread (as model::RobotModel is): one FCL BVH model per arm link and per body of the
 // environment, the allowed-collision matrix, and the motion bounds that turn a joint-space step
 // into a workspace distance.
 //
@@ -15,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "model/world.hpp"
+#include "model/robot_model.hpp"
 #include "planning/link_kinematics.hpp"
 
 namespace fcl {
@@ -69,13 +70,13 @@ struct BodyPair {
 
 class CollisionModel {
  public:
-  // Builds the BVHs from the world's meshes. Throws core::InputError for an arm with more than
+  // Builds the BVHs from the robot model's meshes (the scene as drawn). Throws core::InputError for an arm with more than
   // kMaxArmBodies links with geometry, or a mesh FCL cannot use (no triangles).
-  explicit CollisionModel(std::shared_ptr<const model::World> world);
+  explicit CollisionModel(std::shared_ptr<const model::RobotModel> robot);
 
-  const model::World& world() const { return *world_; }
-  const std::shared_ptr<const model::World>& worldPtr() const { return world_; }
-  const model::ArmModel& arm() const { return world_->arm; }
+  const model::RobotModel& robot() const { return *robot_; }
+  const std::shared_ptr<const model::RobotModel>& robotPtr() const { return robot_; }
+  const model::ArmModel& arm() const { return robot_->arm; }
   const std::vector<ArmBody>& armBodies() const { return arm_; }
   const std::vector<EnvironmentBody>& environment() const { return environment_; }
   int environmentIndex(const std::string& name) const;  // -1 when absent
@@ -100,7 +101,7 @@ class CollisionModel {
  private:
   bool alwaysInContact(int a, int b) const;
 
-  std::shared_ptr<const model::World> world_;
+  std::shared_ptr<const model::RobotModel> robot_;
   std::vector<ArmBody> arm_;
   std::vector<EnvironmentBody> environment_;
   LinkKinematics kinematics_;

@@ -127,7 +127,7 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSpec& planner, cons
 }
 
 PlanResult planApproach(const std::shared_ptr<const CollisionModel>& model, const ApproachRequest& request) {
-  const Scene scene(model, ScenePose::fromObjectEstimate(model->world(), request.task, request.bMo));
+  const Scene scene(model, ScenePose::fromObjectEstimate(model->robot(), request.task, request.bMo));
   const ApproachProblem approach = approachProblem(scene, request.task, request.waypoint, request.start, request.jaw, request.bMo);
   if (!approach.problem) {
     PlanResult r;

@@ -8,16 +8,16 @@ namespace panelsim::planning {
 
 const char* taskObjectBody(model::Task task) { return task == model::Task::Valve ? "valve" : "hotstab_connector"; }
 
-std::vector<model::JointVector> waypointSolutions(const model::World& world, const core::Pose& bMo, double offset) {
-  const model::ArmModel& arm = world.arm;
+std::vector<model::JointVector> waypointSolutions(const model::RobotModel& robot, const core::Pose& bMo, double offset) {
+  const model::ArmModel& arm = robot.arm;
   const core::Vec3 p = bMo * core::Vec3(0.0, 0.0, offset);
   std::vector<model::JointVector> out;
-  if (world.analyticIk) {
-    out = world.analyticIk->solve(p, 0.0);
+  if (robot.analyticIk) {
+    out = robot.analyticIk->solve(p, 0.0);
   } else {
     // Any other arm: the numeric pose IK from the preferred posture (one branch).
     model::JointVector seed(arm.dof());
-    for (int i = 0; i < arm.dof(); ++i) seed[i] = world.spec.controller.preferredPosture[i];
+    for (int i = 0; i < arm.dof(); ++i) seed[i] = robot.controller.preferredPosture[i];
     const model::IkResult r = model::solvePoseIk(arm, core::poseFromRt(bMo.linear(), p), seed);
     if (r.solved()) out.push_back(r.q);
   }
@@ -43,8 +43,8 @@ std::string waypointNames(const model::TaskSpec& task) {
 
 ApproachProblem approachProblem(const Scene& scene, model::Task task, const std::string& waypoint, const model::JointVector& start,
                                 double jaw, const core::Pose& bMo) {
-  const model::World& world = scene.model().world();
-  const model::TaskSpec& spec = world.task(task);
+  const model::RobotModel& robot = scene.model().robot();
+  const model::TaskSpec& spec = robot.task(task);
   const int index = waypointIndex(spec, waypoint);
   if (index < 0) return {std::nullopt, ProblemError{"task " + std::string(model::taskName(task)) + " has no waypoint '" + waypoint +
                                                     "' (it has: " + waypointNames(spec) + ")"}};
@@ -54,7 +54,7 @@ ApproachProblem approachProblem(const Scene& scene, model::Task task, const std:
   problem.name = std::string(model::taskName(task)) + ": " + (index == 0 ? "initial" : spec.waypoints[index - 1].name) + " → " + waypoint;
   problem.start = start;
   problem.jaw = jaw;
-  const auto solutions = waypointSolutions(world, bMo, spec.waypoints[index].offset);
+  const auto solutions = waypointSolutions(robot, bMo, spec.waypoints[index].offset);
   if (solutions.empty()) return {std::nullopt, ProblemError{"waypoint " + waypoint + " of task " + model::taskName(task) + " is out of reach"}};
   std::string collisions;
   for (const auto& q : solutions) {
@@ -73,12 +73,12 @@ ApproachProblem approachProblem(const Scene& scene, model::Task task, const std:
 }
 
 std::optional<model::JointVector> legStart(const Scene& scene, model::Task task, const std::string& waypoint, const core::Pose& bMo) {
-  const model::World& world = scene.model().world();
-  const model::TaskSpec& spec = world.task(task);
+  const model::RobotModel& robot = scene.model().robot();
+  const model::TaskSpec& spec = robot.task(task);
   const int index = waypointIndex(spec, waypoint);
   if (index < 0) return std::nullopt;
-  model::JointVector q = world.initialArmPosture(task);
-  const double jaw = world.initialJaw(task);
+  model::JointVector q = robot.initialArmPosture(task);
+  const double jaw = robot.initialJaw(task);
   for (int k = 0; k < index; ++k) {
     const ApproachProblem leg = approachProblem(scene, task, spec.waypoints[k].name, q, jaw, bMo);
     if (!leg.problem) return std::nullopt;

@@ -31,7 +31,7 @@ const char* taskObjectBody(model::Task task);
 
 // Every IK solution (within the joint limits) that puts the tool at `offset` along the z axis of
 // the object frame bMo, at the roll described above. Empty when out of reach.
-std::vector<model::JointVector> waypointSolutions(const model::World& world, const core::Pose& bMo, double offset);
+std::vector<model::JointVector> waypointSolutions(const model::RobotModel& robot, const core::Pose& bMo, double offset);
 
 // Why a problem could not be made.
 struct ProblemError {

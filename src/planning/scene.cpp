@@ -11,26 +11,26 @@
 
 namespace panelsim::planning {
 
-ScenePose ScenePose::fromWorld(const model::World& world) {
+ScenePose ScenePose::fromWorld(const model::RobotModel& robot) {
   ScenePose s;
-  const core::Pose bMw = world.wMb().inverse();
-  s.bMp = bMw * world.spec.panel.wMp;
-  s.bMv = world.bMo(model::Task::Valve);
-  s.bMh = world.bMo(model::Task::HotStab);
-  s.bMa = world.spec.arm.aMb.inverse();
+  const core::Pose bMw = robot.wMb().inverse();
+  s.bMp = bMw * robot.panel.wMp;
+  s.bMv = robot.bMo(model::Task::Valve);
+  s.bMh = robot.bMo(model::Task::HotStab);
+  s.bMa = robot.aMb.inverse();
   return s;
 }
 
-ScenePose ScenePose::fromObjectEstimate(const model::World& world, model::Task task, const core::Pose& bMo) {
-  return fromPanelEstimate(world, bMo * world.pMo(task).inverse());
+ScenePose ScenePose::fromObjectEstimate(const model::RobotModel& robot, model::Task task, const core::Pose& bMo) {
+  return fromPanelEstimate(robot, bMo * robot.pMo(task).inverse());
 }
 
-ScenePose ScenePose::fromPanelEstimate(const model::World& world, const core::Pose& bMp) {
+ScenePose ScenePose::fromPanelEstimate(const model::RobotModel& robot, const core::Pose& bMp) {
   ScenePose s;
   s.bMp = bMp;
-  s.bMv = s.bMp * world.pMo(model::Task::Valve);
-  s.bMh = s.bMp * world.pMo(model::Task::HotStab);
-  s.bMa = world.spec.arm.aMb.inverse();
+  s.bMv = s.bMp * robot.pMo(model::Task::Valve);
+  s.bMh = s.bMp * robot.pMo(model::Task::HotStab);
+  s.bMa = robot.aMb.inverse();
   return s;
 }
 

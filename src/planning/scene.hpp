@@ -32,15 +32,15 @@ struct ScenePose {
   core::Pose bMh = core::Pose::Identity();  // hot-stab object frame (connector seated, and socket)
   core::Pose bMa = core::Pose::Identity();  // vehicle
 
-  // As the world file states it.
-  static ScenePose fromWorld(const model::World& world);
+  // As the world file states it: the nominal scene of the robot model (what `panelsim check` checks).
+  static ScenePose fromWorld(const model::RobotModel& robot);
   // The robot's belief: the panel placed rigidly from an estimate of one device's object frame
   // (bMo = bMc · cMo from the camera); the other device follows the panel. The vehicle is where
   // the arm's mount puts it (bMa = aMb⁻¹).
-  static ScenePose fromObjectEstimate(const model::World& world, model::Task task, const core::Pose& bMo);
+  static ScenePose fromObjectEstimate(const model::RobotModel& robot, model::Task task, const core::Pose& bMo);
   // The same from an estimate of the panel itself (bMp); the devices follow it. A caller with an
   // estimate of each device sets bMv and bMh afterwards.
-  static ScenePose fromPanelEstimate(const model::World& world, const core::Pose& bMp);
+  static ScenePose fromPanelEstimate(const model::RobotModel& robot, const core::Pose& bMp);
 };
 
 // Poses of the arm bodies (indexed like CollisionModel::armBodies) in the base frame.

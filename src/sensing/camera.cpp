@@ -4,11 +4,13 @@
 
 namespace panelsim::sensing {
 
-Camera::Camera(const model::World& world, const model::CameraSpec& spec)
+Camera::Camera(const model::World& world, const model::CameraSpec& spec) : Camera(spec, world.spec.arm.aMb) {}
+
+Camera::Camera(const model::CameraSpec& spec, const core::Pose& aMb)
     : spec_(spec), K_(spec.fx, 0.0, spec.cx, 0.0, spec.fy, spec.cy, 0.0, 0.0, 1.0) {
   distortion_ = cv::Mat(1, static_cast<int>(spec.distortion.size()), CV_64F);
   for (std::size_t i = 0; i < spec.distortion.size(); ++i) distortion_.at<double>(0, static_cast<int>(i)) = spec.distortion[i];
-  aMc_ = spec.mount == model::CameraMount::Vehicle ? spec.pose : world.spec.arm.aMb * spec.pose;
+  aMc_ = spec.mount == model::CameraMount::Vehicle ? spec.pose : aMb * spec.pose;
 }
 
 // OpenCV's model (cv::projectPoints, which costs several µs per call in its wrappers alone):

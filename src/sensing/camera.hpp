@@ -12,8 +12,11 @@ namespace panelsim::sensing {
 
 class Camera {
  public:
-  // `spec` must be one of world.spec.cameras (its mount pose is read from it).
+  // `spec` must be one of world.spec.cameras (the true camera; its mount pose is read from it).
   Camera(const model::World& world, const model::CameraSpec& spec);
+  // A camera mounted on an arm base at aMb when its mount is the arm base: the robot's calibrated
+  // camera is RobotModel::cameras with RobotModel::aMb.
+  Camera(const model::CameraSpec& spec, const core::Pose& aMb);
 
   const model::CameraSpec& spec() const { return spec_; }
   const cv::Matx33d& K() const { return K_; }

@@ -4,7 +4,9 @@
 //   image    render the frame (frame_renderer.hpp), find the markers (marker_detector.hpp): the reference;
 //   corners  project the true corners with the bias and noise calibrated to image mode (corner_model.hpp): fast;
 //   ideal    project the true corners exactly.
-// Every mode then estimates the pose the same way (marker_pose.hpp). The sim clock calls observe()
+// Every mode forms its corners with the true camera and markers (world.spec) and then estimates
+// the pose the same way (marker_pose.hpp), with the camera as the robot calibrated it and the
+// markers' sides as drawn (world.robot). The sim clock calls observe()
 // at the camera's rate; its result goes into model::Measurements::detections.
 #include <memory>
 #include <string>
@@ -32,7 +34,8 @@ class CameraSensor {
 
   model::VisionMode mode() const { return mode_; }
   void setMode(model::VisionMode mode) { mode_ = mode; }
-  const Camera& camera() const { return camera_; }
+  const Camera& camera() const { return camera_; }        // the true camera
+  const Camera& calibrated() const { return calibrated_; }  // the robot's model of it
   const MarkerSet& markers() const { return markers_; }
   // Image mode: the grey frame the last detections came from.
   const cv::Mat& lastImage() const { return image_; }
@@ -44,6 +47,7 @@ class CameraSensor {
  private:
   std::shared_ptr<const model::World> world_;
   Camera camera_;
+  Camera calibrated_;
   MarkerSet markers_;
   model::VisionMode mode_;
   FrameRenderer renderer_;

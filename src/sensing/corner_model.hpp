@@ -7,7 +7,7 @@
 // partly outside the image, covers fewer than minMarkerPixels² px, is seen more obliquely than the
 // detector accepts, or when any ray to its corners or centre is blocked.
 #include "core/random.hpp"
-#include "model/messages.hpp"
+#include "model/true_state.hpp"
 #include "sensing/camera.hpp"
 #include "sensing/marker_detector.hpp"
 #include "sensing/underwater.hpp"

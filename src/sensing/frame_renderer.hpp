@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "core/random.hpp"
-#include "model/messages.hpp"
+#include "model/true_state.hpp"
 #include "sensing/camera.hpp"
 #include "sensing/marker_geometry.hpp"
 #include "sensing/underwater.hpp"

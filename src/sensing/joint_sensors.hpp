@@ -7,6 +7,7 @@
 
 #include "core/random.hpp"
 #include "model/messages.hpp"
+#include "model/true_state.hpp"
 #include "model/world.hpp"
 
 namespace panelsim::sensing {

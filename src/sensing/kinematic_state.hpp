@@ -1,7 +1,7 @@
 #pragma once
 // A TrueState made from kinematics alone, without physics: the arm at joints q, the vehicle at
 // wMa, everything at rest. For tests, and for rendering a world before a simulation runs.
-#include "model/messages.hpp"
+#include "model/true_state.hpp"
 #include "model/world.hpp"
 
 namespace panelsim::sensing {

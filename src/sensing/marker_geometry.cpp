@@ -10,7 +10,10 @@ std::array<core::Vec3, 4> markerCorners(double size) {
 }
 
 MarkerSet::MarkerSet(const model::World& world) : world_(&world), specs_(world.spec.markers) {
-  for (const auto& m : specs_) link_.push_back(m.attachedTo == "panel" ? -1 : world.arm.linkIndex(m.attachedTo));
+  for (const auto& m : specs_) {
+    link_.push_back(m.attachedTo == "panel" ? -1 : world.arm.linkIndex(m.attachedTo));
+    nominalSize_.push_back(world.robot->marker(m.name)->size);  // deviations rename no marker
+  }
 }
 
 int MarkerSet::find(const std::string& dictionary, int id) const {

@@ -3,7 +3,7 @@
 #include <array>
 #include <vector>
 
-#include "model/messages.hpp"
+#include "model/true_state.hpp"
 #include "model/world.hpp"
 
 namespace panelsim::sensing {
@@ -16,12 +16,14 @@ std::array<core::Vec3, 4> markerCorners(double size);
 // D with D · wMx(t) = wMx(t − dt) for every x rigid on the vehicle, from the vehicle's twist.
 core::Pose vehicleMotionUndone(const model::TrueState& state, double dt);
 
-// The markers of a world with their carriers resolved once (link index or the panel).
+// The markers of a world with their carriers resolved once (link index or the panel): as they
+// truly are (spec), and the side the robot believes each has (the pose solver's, as drawn).
 class MarkerSet {
  public:
   explicit MarkerSet(const model::World& world);
   std::size_t size() const { return specs_.size(); }
   const model::MarkerSpec& spec(std::size_t i) const { return specs_[i]; }
+  double nominalSize(std::size_t i) const { return nominalSize_[i]; }
   bool onArm(std::size_t i) const { return link_[i] >= 0; }
   int link(std::size_t i) const { return link_[i]; }
   // Index of the marker with that dictionary and id, or -1.
@@ -36,6 +38,7 @@ class MarkerSet {
   const model::World* world_;
   std::vector<model::MarkerSpec> specs_;
   std::vector<int> link_;  // -1: on the panel
+  std::vector<double> nominalSize_;
 };
 
 }  // namespace panelsim::sensing

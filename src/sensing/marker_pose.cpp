@@ -29,7 +29,7 @@ MarkerPoseEstimator::MarkerPoseEstimator(const MarkerSet& markers, const Camera&
     : markers_(&markers), camera_(&camera), detector_(detector), last_(markers.size()) {
   for (std::size_t i = 0; i < markers.size(); ++i) {
     std::vector<cv::Point3f> points;
-    for (const core::Vec3& p : markerCorners(markers.spec(i).size)) points.emplace_back(float(p.x()), float(p.y()), float(p.z()));
+    for (const core::Vec3& p : markerCorners(markers.nominalSize(i))) points.emplace_back(float(p.x()), float(p.y()), float(p.z()));
     objectPoints_.push_back(points);
   }
 }

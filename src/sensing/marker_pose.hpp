@@ -1,5 +1,7 @@
 #pragma once
-// Marker pose from its four image corners: solvePnP with SOLVEPNP_IPPE_SQUARE, which returns
+// Marker pose from its four image corners, as the robot's software solves it: with the camera's
+// calibrated intrinsics and distortion and the marker's side as drawn (MarkerSet::nominalSize),
+// whatever the true camera and marker are. solvePnP with SOLVEPNP_IPPE_SQUARE, which returns
 // both solutions of the planar ambiguity (a square seen nearly face-on can be tilted either way,
 // the "flips" of ../shared/FACTS.md). The lower reprojection error wins when it is clearly lower
 // (model::DetectorSpec: ambiguityRatio and ambiguityMargin); otherwise the solution nearer the
@@ -24,6 +26,7 @@ enum class AmbiguityChoice { Clear, Continuity, LowerError };
 
 class MarkerPoseEstimator {
  public:
+  // `camera`: the camera as calibrated (the robot's model of it).
   MarkerPoseEstimator(const MarkerSet& markers, const Camera& camera, const model::DetectorSpec& detector);
 
   // The pose of marker `marker` from its corners at time `time`; empty when rejected.

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "model/messages.hpp"
+#include "model/true_state.hpp"
 #include "model/world.hpp"
 
 namespace panelsim::sim {

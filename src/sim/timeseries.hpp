@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "model/messages.hpp"
+#include "model/true_state.hpp"
 #include "model/world.hpp"
 #include "sim/robot_port.hpp"
 

@@ -154,7 +154,7 @@ EdgePlan planEdge(const StudySpec& study, const EdgeRequest& request, const std:
     std::vector<model::Override> overrides = sampleFactors(plan.spec, 0).overrides;
     overrides[plan.factor].second = formatFactorValue(plan, end);
     try {
-      model::readWorldSpec(plan.spec.world, dataDir, overrides);
+      model::loadWorld(plan.spec.world, dataDir, overrides);  // all of it: a deviation may name a URDF joint
     } catch (const core::InputError& e) {
       std::string why = e.what();
       const auto at = why.find(request.factor);

@@ -12,16 +12,16 @@
 #include <string>
 #include <vector>
 
-#include "mission/trial_result.hpp"
 #include "study/sampling.hpp"
 #include "study/study_meta.hpp"
+#include "trial/trial_result.hpp"
 #include "study/study_spec.hpp"
 
 namespace panelsim::study {
 
 // Runs one trial of the given world (factors applied) and tasks, seeded, within a simulated-time
 // limit. It may throw: the runner records the message.
-using TrialFunction = std::function<mission::TrialResult(std::shared_ptr<const model::World> world, const std::vector<model::Task>& tasks,
+using TrialFunction = std::function<trial::TrialResult(std::shared_ptr<const model::World> world, const std::vector<model::Task>& tasks,
                                                          std::uint64_t seed, double timeLimit)>;
 
 struct RunOptions {

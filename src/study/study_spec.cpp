@@ -145,12 +145,10 @@ StudySpec loadStudy(const std::filesystem::path& file, const std::filesystem::pa
       std::vector<model::Override> overrides = baseline;
       overrides[k].second = value;
       try {
-        model::readWorldSpec(s.world, dataDir, overrides);
+        model::loadWorld(s.world, dataDir, overrides);  // the URDF too: a deviation may name a joint
       } catch (const core::InputError& e) {
-        std::string why = e.what();
-        // Keep the world's reason, without its own location prefix (the override has no line).
-        const auto at = why.find(f.keyPath);
-        if (at != std::string::npos) why = why.substr(at);
+        // The world's key and reason, without its location (an override has no line of its own).
+        const std::string why = e.keyPath().empty() ? e.reason() : e.keyPath() + ": " + e.reason();
         throw core::InputError(f.where, "factors." + f.keyPath, "with value '" + value + "': " + why);
       }
     }

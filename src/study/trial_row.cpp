@@ -102,21 +102,21 @@ TrialRow parseRow(const StudySpec& spec, const std::string& line) {
   return r;
 }
 
-TrialRow rowFromResult(std::uint64_t index, std::uint64_t seed, std::vector<std::string> factors, const mission::TrialResult& result) {
+TrialRow rowFromResult(std::uint64_t index, std::uint64_t seed, std::vector<std::string> factors, const trial::TrialResult& result) {
   TrialRow row;
   row.index = index;
   row.seed = seed;
   row.factors = std::move(factors);
   row.status = result.success() ? TrialStatus::Ok : TrialStatus::Failed;
   row.simulatedTime = core::formatNumber(result.simulatedTime);
-  for (const mission::TaskOutcome& t : result.tasks) {
+  for (const trial::TaskOutcome& t : result.tasks) {
     TaskColumns& c = t.task == "valve" ? row.valve : row.hotstab;
     c.success = t.success ? "1" : "0";
     c.failedPhase = t.failedPhase;
     c.reason = t.reason;
     c.duration = core::formatNumber(t.duration);
     double believed = -1.0, target = -1.0;
-    for (const mission::WaypointError& e : result.waypointErrors) {
+    for (const trial::WaypointError& e : result.waypointErrors) {
       if (e.task != t.task) continue;
       believed = std::max(believed, e.believedError);
       if (e.waypoint == "manipulation") target = e.targetError;

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "mission/trial_result.hpp"
+#include "trial/trial_result.hpp"
 #include "study/study_spec.hpp"
 
 namespace panelsim::study {
@@ -42,6 +42,6 @@ std::vector<std::string> splitCsvLine(const std::string& line); // RFC 4180 quot
 TrialRow parseRow(const StudySpec& spec, const std::string& line);
 
 // The row of a trial that ran to its end (success or not).
-TrialRow rowFromResult(std::uint64_t index, std::uint64_t seed, std::vector<std::string> factors, const mission::TrialResult& r);
+TrialRow rowFromResult(std::uint64_t index, std::uint64_t seed, std::vector<std::string> factors, const trial::TrialResult& r);
 
 }  // namespace panelsim::study

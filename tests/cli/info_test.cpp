@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <utility>
+#include <vector>
+
 #include "cli/run.hpp"
 
 using namespace panelsim::test;
@@ -101,8 +104,50 @@ INSTANTIATE_TEST_SUITE_P(
                  ":3: panel.obstacles.0.name: 'vehicle' names a built-in body"},
         BadWorld{"obstacle_without_mesh", "panel:\n  obstacles:\n    - {name: bar}\n", ":3: panel.obstacles.0.mesh: missing"},
         BadWorld{"obstacle_missing_mesh", "panel:\n  obstacles:\n    - {name: bar, mesh: nowhere.obj}\n",
-                 ":3: panel.obstacles.0.mesh: no such file"}),
+                 ":3: panel.obstacles.0.mesh: no such file"},
+        BadWorld{"deviation_unknown_key", "deviations:\n  markers:\n    valve_marker:\n      colour: 1\n",
+                 ":4: deviations.markers.valve_marker.colour: unknown key"},
+        BadWorld{"deviation_pose_of_4", "deviations:\n  panel:\n    pose: {xyz: [0, 0, 0, 1]}\n",
+                 ":3: deviations.panel.pose.xyz: expected a list of 3 numbers, got 4"},
+        BadWorld{"deviation_no_marker", "deviations:\n  markers:\n    valve_maker:\n      size: 0.001\n",
+                 ":3: deviations.markers.valve_maker: the world has no marker of that name (it has: gripper, valve_marker, hotstab_marker)"},
+        BadWorld{"deviation_no_joint", "deviations:\n  arm:\n    joints:\n      Knee: {zero: 0.1}\n", ":4: deviations.arm.joints.Knee: not a joint of"},
+        BadWorld{"deviation_no_camera", "deviations:\n  cameras:\n    stereo_left: {fx: 1}\n", ":3: deviations.cameras.stereo_left: the world has no camera"},
+        BadWorld{"deviation_nan", "deviations:\n  cameras:\n    arm_camera: {fx: .nan}\n", ":3: deviations.cameras.arm_camera.fx: must be a finite number"},
+        BadWorld{"deviation_size", "deviations:\n  markers:\n    gripper: {size: -0.08}\n", ":3: deviations.markers.gripper.size: leaves the marker a side of 0 m"},
+        BadWorld{"deviation_distortion_count", "deviations:\n  cameras:\n    arm_camera: {distortion: [0.1]}\n",
+                 ":3: deviations.cameras.arm_camera.distortion: expected 5 coefficients"},
+        BadWorld{"ideal_sensors_with_noise", "sensors: ideal\narm:\n  encoders:\n    noise: 0.001\n",
+                 ":4: arm.encoders.noise: is given but sensors is ideal (noiseless): leave one of them out"},
+        BadWorld{"bad_sensors", "sensors: perfect\n", ":1: sensors: 'perfect' is not one of: realistic, ideal"},
+        BadWorld{"deviation_zero_of_fixed", "deviations:\n  arm:\n    joints:\n      part4_base_to_end_effector: {zero: 0.1}\n",
+                 ":4: deviations.arm.joints.part4_base_to_end_effector.zero: a fixed joint has no zero"},
+        BadWorld{"deviation_range", "deviations:\n  panel:\n    valve: {range: -2}\n", ":3: deviations.panel.valve.range: leaves the valve a range of"}),
     [](const ::testing::TestParamInfo<BadWorld>& info) { return std::string(info.param.name); });
+
+TEST(Info, ABadSetIsLocatedAtItsOverride) {
+  // An overridden key has no line in the file: the error names the override.
+  for (const auto& [set, want] : std::vector<std::pair<std::string, std::string>>{
+           {"deviations.markers.nosuch.pose.xyz.1=0.01",
+            "panelsim: override deviations.markers.nosuch.pose.xyz.1=0.01: deviations.markers.nosuch: the world has no marker of that name"},
+           {"deviations.markers.valve_marker.pose={xyz: [0, 0.02, 0, 1]}",
+            "panelsim: override deviations.markers.valve_marker.pose={xyz: [0, 0.02, 0, 1]}: deviations.markers.valve_marker.pose.xyz: expected a "
+            "list of 3 numbers, got 4"},
+           {"deviations.arm.joints.Knee.zero=0.1", "panelsim: override deviations.arm.joints.Knee.zero=0.1: deviations.arm.joints.Knee: not a joint"},
+           {"panel.pose.rpy.2=nan", "panelsim: override panel.pose.rpy.2=nan: panel.pose.rpy: must be a finite number"}}) {
+    const RunResult r = runPanelsim("info --set '" + set + "'");
+    EXPECT_EQ(r.status, 2) << set << ": " << r.output;
+    EXPECT_NE(r.output.find(want), std::string::npos) << "want: " << want << "\ngot:  " << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one line: " << r.output;
+  }
+}
+
+TEST(Info, ShowsTheDeviationsOfTheTruthApartFromTheNominalScene) {
+  const RunResult r = runPanelsim("info --set 'deviations.markers.valve_marker.pose.xyz.1=0.02' --set panel.pose.rpy.2=-1.4");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("panel: at world (+1.070, +0.050, -0.900), rpy (+1.571, +0.000, -1.400) rad"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("marker valve_marker pose xyz (+0.000, +0.020, +0.000) m"), std::string::npos) << r.output;
+}
 
 TEST(Info, AMissingWorldFileIsBadInput) {
   const RunResult r = runPanelsim("info /nonexistent/world.yaml");

@@ -55,7 +55,7 @@ std::filesystem::path freshDir(const std::string& name) {
 int lines(const std::string& text) { return static_cast<int>(std::count(text.begin(), text.end(), '\n')); }
 
 // The default panel (worlds/README.md: xyz 1.07, 0.05, −0.9) 12 cm farther from the vehicle: its
-// markers in view, pre-manipulation in reach, manipulation not (tests/mission/intervention_test.cpp).
+// markers in view, pre-manipulation in reach, manipulation not (tests/trial/intervention_test.cpp).
 const char* kOutOfReach = "name: out_of_reach\npanel:\n  pose: {xyz: [1.19, 0.05, -0.9]}\n";
 
 }  // namespace
@@ -73,6 +73,11 @@ TEST(Run, TheValveTaskWritesItsSummaryAndTimeseries) {
   EXPECT_EQ(j.at("seed").get<std::uint64_t>(), 1u);
   EXPECT_TRUE(j.at("visual_kinematic_controller").get<bool>());
   EXPECT_EQ(std::filesystem::path(j.at("world").get<std::string>()).filename(), "tank.yaml");
+  EXPECT_EQ(j.at("flow"), "project");
+  // Without tracking (the default) the robot acts on one belief of the valve: the located average.
+  EXPECT_EQ(j.at("object_beliefs").size(), 1u);
+  ASSERT_EQ(j.at("devices").size(), 1u);
+  EXPECT_EQ(j.at("devices")[0].at("nominal_pMo"), j.at("devices")[0].at("true_pMo"));  // no deviations
   const double simulated = j.at("simulated_time_s").get<double>();
   EXPECT_GT(simulated, 5.0);
   ASSERT_EQ(j.at("tasks").size(), 1u);
@@ -179,4 +184,34 @@ TEST(Run, BadInputIsExitTwoWithOneLocatedLine) {
     // Nothing ran, so nothing was written.
     EXPECT_FALSE(std::filesystem::exists(dir / "out" / "trial.json")) << c.arguments;
   }
+}
+
+// The seed paper's flow as published (--flow paper): the direct approach, the valve turned to a
+// position stop, the socket located once, the object's estimates tracked while its service runs.
+// Its outcome on tank.yaml, seed 1: the hot-stab is unplugged and plugged back; the valve is left
+// short of open, because the jaws turn about 0.35 rad freely before they meet the T-bar and the
+// position stop turns the wrist by the drawn range alone (about 1.2 of the valve's 1.57 rad).
+TEST(Run, ThePapersFlowRunsBothTasksAndLeavesTheValveShortOfOpen) {
+  const auto dir = freshDir("run_paper_flow");
+  const RunResult r = runPanelsim("run --flow paper --seed 1 --out " + dir.string());
+  ASSERT_EQ(r.status, 1) << r.output;
+  const nlohmann::json j = readJson(dir / "trial.json");
+  EXPECT_EQ(j.at("flow"), "paper");
+  EXPECT_EQ(j.at("sensors"), "realistic");
+  ASSERT_EQ(j.at("tasks").size(), 2u);
+  const nlohmann::json &valve = j.at("tasks")[0], &hotstab = j.at("tasks")[1];
+  EXPECT_EQ(valve.at("failed_phase"), "referee") << valve.dump();
+  EXPECT_NE(valve.at("reason").get<std::string>().find("the valve never opened"), std::string::npos) << valve.dump();
+  EXPECT_TRUE(hotstab.at("success").get<bool>()) << hotstab.dump();
+  std::vector<std::string> valvePhases, hotstabPhases;
+  for (const auto& p : j.at("phases")) (p.at("task") == "valve" ? valvePhases : hotstabPhases).push_back(p.at("phase").get<std::string>());
+  EXPECT_EQ(valvePhases, (std::vector<std::string>{"initialise", "locate_object", "reach_pre_manipulation", "open_gripper", "stop_object_service",
+                                                    "reach_manipulation", "turn_right", "turn_left", "back_to_pre_manipulation"}));
+  EXPECT_EQ(std::count(hotstabPhases.begin(), hotstabPhases.end(), "relocate_socket"), 0);
+  EXPECT_EQ(std::count(hotstabPhases.begin(), hotstabPhases.end(), "plan_approach"), 0);
+  // Tracking: after the located average, every later estimate up to stop_object_service is a belief.
+  int valveBeliefs = 0, hotstabBeliefs = 0;
+  for (const auto& b : j.at("object_beliefs")) ++(b.at("task") == "valve" ? valveBeliefs : hotstabBeliefs);
+  EXPECT_GT(valveBeliefs, 10);
+  EXPECT_GT(hotstabBeliefs, 10);
 }

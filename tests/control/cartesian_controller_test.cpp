@@ -47,7 +47,7 @@ ServoRun servo(const control::CartesianController& c, model::JointVector q, cons
 }  // namespace
 
 TEST(CartesianController, ConvergesAlongAStraightLine) {
-  control::CartesianGains gains;
+  control::CartesianGains gains = control::CartesianGains::of({});
   gains.tolerance = 0.001;
   const control::CartesianController c(arm(), gains, joints(0, 0.78, 0.78, 1.57));
   const model::JointVector start = joints(0.0, 1.0, 1.4, 0.0);
@@ -61,7 +61,7 @@ TEST(CartesianController, ConvergesAlongAStraightLine) {
 
 TEST(CartesianController, ErrorDecaysAtTheGain) {
   // First-order decay: after 1/gain seconds the distance is about e^-1 of the start.
-  control::CartesianGains gains;
+  control::CartesianGains gains = control::CartesianGains::of({});
   gains.maxJointVelocity = 10.0;  // no saturation in this check
   gains.tolerance = 1e-4;
   const control::CartesianController c(arm(), gains, joints(0, 0.78, 0.78, 1.57));
@@ -75,7 +75,7 @@ TEST(CartesianController, ErrorDecaysAtTheGain) {
 }
 
 TEST(CartesianController, RespectsSpeedAndLimits) {
-  control::CartesianGains gains;
+  control::CartesianGains gains = control::CartesianGains::of({});
   const control::CartesianController c(arm(), gains, joints(0, 0.78, 0.78, 1.57));
   core::RandomStream rng(5, "cartesian");
   for (int i = 0; i < 200; ++i) {

@@ -25,10 +25,10 @@ model::MarkerDetection objectMarker(const model::World& world, model::Task task)
 
 TEST(ObjectPoseService, LocatesTheObjectInTheBaseAndToolFrames) {
   const auto world = test::defaultWorld();
-  control::VisualKinematicController vkc(world);
+  control::VisualKinematicController vkc(world->robot);
   const model::JointVector q = world->initialArmPosture(model::Task::Valve);
   ASSERT_TRUE(vkc.initialise(test::measure(*world, 0.0, q, 0.0, model::JointVector::Zero(4), true)));
-  control::ObjectPoseService service(world);
+  control::ObjectPoseService service(world->robot);
   for (model::Task task : {model::Task::Valve, model::Task::HotStab}) {
     model::Measurements m = test::measure(*world, 1.0, q, 0.0, model::JointVector::Zero(4), false);
     m.detections.push_back(objectMarker(*world, task));
@@ -49,7 +49,7 @@ TEST(ObjectPoseService, LocatesTheObjectInTheBaseAndToolFrames) {
 
 TEST(ObjectPoseService, IgnoresOtherMarkersAndCameras) {
   const auto world = test::defaultWorld();
-  control::ObjectPoseService service(world);
+  control::ObjectPoseService service(world->robot);
   service.start(model::Task::Valve);
   model::Measurements m = test::measure(*world, 1.0, world->initialArmPosture(model::Task::Valve), 0.0, model::JointVector::Zero(4), true);
   EXPECT_FALSE(service.update(m, "arm_camera", test::trueBMc(*world), m.encoders));  // only the gripper marker

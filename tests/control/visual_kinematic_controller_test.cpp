@@ -19,7 +19,7 @@ model::JointVector offsets(double shoulder, double elbow) {
 
 TEST(VisualKinematicController, InitialisationRecoversTheCameraPose) {
   const auto world = test::defaultWorld();
-  control::VisualKinematicController vkc(world);
+  control::VisualKinematicController vkc(world->robot);
   const model::JointVector q = world->initialArmPosture(model::Task::Valve);
   ASSERT_TRUE(test::markerInView(*world, q, 0.3));
   EXPECT_FALSE(vkc.initialise(test::measure(*world, 0.0, q, 0.3, offsets(0, 0), false)));
@@ -32,7 +32,7 @@ TEST(VisualKinematicController, InitialisationRecoversTheCameraPose) {
 TEST(VisualKinematicController, TheJawOpeningEntersTheMarkerChain) {
   // cMe must not depend on α even though cMm does: mMe(α) undoes the jaw's motion.
   const auto world = test::defaultWorld();
-  control::VisualKinematicController vkc(world);
+  control::VisualKinematicController vkc(world->robot);
   const model::JointVector q = world->initialArmPosture(model::Task::Valve);
   vkc.initialise(test::measure(*world, 0.0, q, 0.0, offsets(0, 0), true));
   const core::Pose cMe = test::trueBMc(*world).inverse() * model::tipPose(world->arm, q);
@@ -48,7 +48,7 @@ TEST(VisualKinematicController, CancelsShoulderAndElbowOffsets) {
   core::RandomStream rng(41, "postures");
   const model::JointVector offset = offsets(5.0 * M_PI / 180, 5.0 * M_PI / 180);
   for (int trial = 0; trial < 50; ++trial) {
-    control::VisualKinematicController vkc(world);
+    control::VisualKinematicController vkc(world->robot);
     const model::JointVector q0 = world->initialArmPosture(model::Task::Valve);
     ASSERT_TRUE(vkc.initialise(test::measure(*world, 0.0, q0, 0.0, offsets(0, 0), true)));
     const model::JointVector q = test::postureInView(*world, rng, 0.0, 0.5, 1.0);
@@ -61,7 +61,7 @@ TEST(VisualKinematicController, CancelsShoulderAndElbowOffsets) {
 
 TEST(VisualKinematicController, DeadReckonsWhileUnseenAndCancelsTheErrorAtTheNextDetection) {
   const auto world = test::defaultWorld();
-  control::VisualKinematicController vkc(world);
+  control::VisualKinematicController vkc(world->robot);
   model::JointVector q = world->initialArmPosture(model::Task::Valve);
   ASSERT_TRUE(vkc.initialise(test::measure(*world, 0.0, q, 0.0, offsets(0, 0), true)));
   // 10 s without the marker, the encoders drifting 0.5°/s on the shoulder while the arm moves.
@@ -84,7 +84,7 @@ TEST(VisualKinematicController, NeverWorseThanTheEncodersOverRandomMotion) {
   const double dt = 0.02;
   for (std::uint64_t seed = 1; seed <= 40; ++seed) {
     core::RandomStream rng(seed, "motion");
-    control::VisualKinematicController vkc(world);
+    control::VisualKinematicController vkc(world->robot);
     model::JointVector q = world->initialArmPosture(model::Task::Valve);
     ASSERT_TRUE(vkc.initialise(test::measure(*world, 0.0, q, 0.0, offsets(0, 0), true)));
     // Offsets of 1–5° appear after the calibration and grow by a drift; the arm wanders smoothly
@@ -117,18 +117,18 @@ TEST(VisualKinematicController, OptionsBeyondThePaper) {
   const model::JointVector q = world->initialArmPosture(model::Task::Valve);
   const model::JointVector offset = offsets(5.0 * M_PI / 180, 0.0);
   // Jump rejection: a correction larger than maxJump is ignored.
-  control::VisualKinematicController strict(world, "gripper", {0.01, 1.0});
+  control::VisualKinematicController strict(world->robot, "gripper", {0.01, 1.0});
   strict.initialise(test::measure(*world, 0.0, q, 0.0, offsets(0, 0), true));
   strict.update(test::measure(*world, 0.1, q, 0.0, offset, true));
   EXPECT_EQ(strict.lastStatus(), control::CorrectionStatus::Jump);
   EXPECT_GT(test::tipError(*world, strict.joints(), q), 0.03);
   // Blending: half the correction per detection.
-  control::VisualKinematicController blended(world, "gripper", {0.0, 0.5});
+  control::VisualKinematicController blended(world->robot, "gripper", {0.0, 0.5});
   blended.initialise(test::measure(*world, 0.0, q, 0.0, offsets(0, 0), true));
   blended.update(test::measure(*world, 0.1, q, 0.0, offset, true));
   EXPECT_NEAR(blended.joints()[1], q[1] + 0.5 * offset[1], 1e-6);
 }
 
 TEST(VisualKinematicController, NeedsAMarkerOnTheArm) {
-  EXPECT_THROW(control::VisualKinematicController(test::defaultWorld(), "valve_marker"), core::InputError);
+  EXPECT_THROW(control::VisualKinematicController(test::defaultWorld()->robot, "valve_marker"), core::InputError);
 }

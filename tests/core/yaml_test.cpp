@@ -130,3 +130,17 @@ TEST(YamlDocument, LoadFileChecksTheSizeFirst) {
   EXPECT_EQ(errorOf([&] { YamlMap::loadFile(file); }), file.string() + ": is 2 GiB, more than the 4 MiB a YAML file may have");
   std::filesystem::remove(file);
 }
+
+TEST(YamlMap, AMappingOfIndicesChangesOneComponentOfAVectorOrAPose) {
+  // How a study factor such as "panel.pose.rpy.2" reaches a pose the file does not write out.
+  YamlMap m = parse("v: {2: 5}\np: {rpy: {2: 0.5}, xyz: {0: -1}}\nbad: {3: 1}\n");
+  Vec3 v(1, 2, 3);
+  m.read("v", v);
+  EXPECT_EQ(v, Vec3(1, 2, 5));
+  Pose p = makePose({1, 2, 3}, {0.1, 0.2, 0.3});
+  m.read("p", p);
+  EXPECT_LT((p.translation() - Vec3(-1, 2, 3)).norm(), 1e-12);
+  EXPECT_LT((rpyFromRotation(p.linear()) - Vec3(0.1, 0.2, 0.5)).norm(), 1e-12);
+  Vec3 bad = Vec3::Zero();
+  EXPECT_EQ(errorOf([&] { m.read("bad", bad); }), "test.yaml:3: bad[3]: not an index of this list of 3");
+}

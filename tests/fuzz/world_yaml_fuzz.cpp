@@ -8,6 +8,6 @@ using namespace panelsim;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const auto file = fuzz::writeInput(data, size, "worlds/fuzz.yaml");
-  fuzz::expectLocatedErrors([&] { model::readWorldSpec(file, fuzz::sourceDir()); });
+  fuzz::expectLocatedErrors([&] { model::readWorldFile(file, fuzz::sourceDir()); });
   return 0;
 }

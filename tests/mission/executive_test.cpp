@@ -37,7 +37,7 @@ class StoppingPort : public sim::RobotPort {
 }  // namespace
 
 TEST(Executive, AWorldThatStopsFailsTheRunningPhaseWithItsReason) {
-  const auto world = model::loadWorld(std::string(PANELSIM_SOURCE_DIR) + "/worlds/tank.yaml", PANELSIM_SOURCE_DIR);
+  const auto world = model::loadWorld(std::string(PANELSIM_SOURCE_DIR) + "/worlds/tank.yaml", PANELSIM_SOURCE_DIR)->robot;
   StoppingPort port(world->arm.dof(), 25);
   mission::RobotController robot(world);
   std::vector<std::string> heard;

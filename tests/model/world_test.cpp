@@ -20,7 +20,7 @@ TEST(World, EveryShippedWorldLoads) {
     SCOPED_TRACE(name);
     const auto w = load(name);
     EXPECT_EQ(w->arm.dof(), 4);
-    EXPECT_TRUE(w->analyticIk.has_value());
+    EXPECT_TRUE(w->robot->analyticIk.has_value());
     EXPECT_FALSE(w->panelMesh.triangles.empty());
   }
   EXPECT_EQ(load("harbour.yaml")->spec.current.model, model::CurrentModel::GaussMarkov);
@@ -29,7 +29,7 @@ TEST(World, EveryShippedWorldLoads) {
 
 TEST(World, EveryWaypointIsReachableInEveryShippedWorld) {
   for (const char* name : {"tank.yaml", "tank_perturbed.yaml", "tank_misaligned.yaml", "harbour.yaml"}) {
-    const auto w = load(name);
+    const auto w = load(name)->robot;  // the waypoints as the robot believes them
     for (const model::Task task : {model::Task::Valve, model::Task::HotStab}) {
       for (const auto& wp : w->task(task).waypoints) {
         SCOPED_TRACE(std::string(name) + " " + model::taskName(task) + " " + wp.name);
@@ -44,7 +44,7 @@ TEST(World, InTheAlignedTankTheToolPointsAlongEachApproach) {
   // The devices face the slew axis, so at every waypoint the tool axis is within a few degrees of
   // the object's z axis (the 4-DOF arm cannot choose its orientation: along the 20 cm from the
   // hot-stab's unplug to its plug waypoint its tool axis turns by 2.5°, and unplug is 3.1° off).
-  const auto w = load("tank.yaml");
+  const auto w = load("tank.yaml")->robot;
   for (const model::Task task : {model::Task::Valve, model::Task::HotStab}) {
     const core::Pose bMo = w->bMo(task);
     for (const auto& wp : w->task(task).waypoints) {
@@ -65,4 +65,19 @@ TEST(World, OverridesGoThroughTheSameChecks) {
   EXPECT_NEAR(w->spec.arm.encoders.offset[2], 5.0 * M_PI / 180.0, 1e-15);
   EXPECT_THROW(load("tank.yaml", {{"panel.valve.breakaway_torque", "-1"}}), core::InputError);
   EXPECT_THROW(load("tank.yaml", {{"panel.vlave.mass", "1"}}), core::InputError);
+}
+
+TEST(World, SensorsAreRealisticByDefaultAndIdealOnRequest) {
+  // worlds/README.md: 12-bit encoders with 0.0005 rad of noise, 0.05 A on each joint current;
+  // `sensors: ideal` is today's noiseless arm, its miscalibration (offsets) kept.
+  const auto realistic = load("tank.yaml");
+  EXPECT_EQ(realistic->spec.arm.encoders.noise, 0.0005);
+  EXPECT_NEAR(realistic->spec.arm.encoders.resolution, 2.0 * M_PI / 4096.0, 1e-15);
+  EXPECT_EQ(realistic->spec.arm.encoders.currentNoise, 0.05);
+  EXPECT_EQ(realistic->robot->arm.dof(), realistic->arm.dof());
+  const auto ideal = load("tank.yaml", {{"sensors", "ideal"}, {"arm.encoders.offset", "1deg"}});
+  EXPECT_EQ(ideal->spec.arm.encoders.noise, 0.0);
+  EXPECT_EQ(ideal->spec.arm.encoders.resolution, 0.0);
+  EXPECT_EQ(ideal->spec.arm.encoders.currentNoise, 0.0);
+  EXPECT_NEAR(ideal->spec.arm.encoders.offset[0], M_PI / 180.0, 1e-15);
 }

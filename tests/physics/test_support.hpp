@@ -37,7 +37,7 @@ inline model::JointVector postureAt(const model::World& world, model::Task task,
   // The object frame is the grasp orientation (src/core/frames.hpp): jaws opening up and down.
   const core::Pose bMo = world.bMo(task);
   const model::IkResult r = model::solvePoseIk(world.arm, core::poseFromRt(bMo.linear(), world.waypointInBase(task, offset)),
-                                               world.initialArmPosture(task), &*world.analyticIk);
+                                               world.initialArmPosture(task), &*world.robot->analyticIk);  // (no deviations here)
   return r.q;
 }
 

@@ -10,7 +10,7 @@ using namespace panelsim;
 namespace {
 
 const core::Pose& valveFrame() {
-  static const core::Pose bMo = test::tankModel()->world().bMo(model::Task::Valve);
+  static const core::Pose bMo = test::tankModel()->robot().bMo(model::Task::Valve);
   return bMo;
 }
 
@@ -20,7 +20,7 @@ model::JointVector toolAt(const planning::Scene& scene, const core::Vec3& p) {
   const core::Pose bMt = valveFrame() * Eigen::Translation3d(p.x(), p.y(), 0.0);
   const model::JointVector pre = (model::JointVector(4) << 0.25, 1.2, 1.39, 1.57).finished();
   model::JointVector best;
-  for (const auto& q : planning::waypointSolutions(scene.model().world(), bMt, p.z()))
+  for (const auto& q : planning::waypointSolutions(scene.model().robot(), bMt, p.z()))
     if (best.size() == 0 || (q - pre).norm() < (best - pre).norm()) best = q;
   return best;
 }
@@ -64,7 +64,7 @@ TEST(Motion, StepsKeepEveryPointWithinTheResolution) {
 
 TEST(Motion, KnownFreeAndCollidingSegments) {
   const planning::Scene scene = test::tankScene();
-  const auto& w = scene.model().world();
+  const auto& w = scene.model().robot();
   const planning::ArmState rest{w.initialArmPosture(model::Task::Valve), 0.0};
   const planning::ArmState pre{toolAt(scene, {0.0, 0.0, -0.07}), 0.0};
   ASSERT_EQ(pre.q.size(), 4);

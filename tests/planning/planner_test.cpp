@@ -100,7 +100,7 @@ TEST(Planner, ConcurrentPlanningDoesNotLeakSeeds) {
 }
 
 TEST(Planner, ApproachesPlanOnTheBelievedObjectPose) {
-  const auto& w = test::tankModel()->world();
+  const auto& w = test::tankModel()->robot();
   planning::ApproachRequest request;
   request.task = model::Task::Valve;
   request.start = w.initialArmPosture(model::Task::Valve);
@@ -126,7 +126,7 @@ TEST(Planner, ApproachesPlanOnTheBelievedObjectPose) {
 
 TEST(Planner, LaterWaypointsStartWhereThePreviousLegEnded) {
   const planning::Scene scene = test::tankScene();
-  const auto& w = scene.model().world();
+  const auto& w = scene.model().robot();
   const auto first = planning::legStart(scene, model::Task::HotStab, "pre_manipulation", w.bMo(model::Task::HotStab));
   ASSERT_TRUE(first.has_value());
   EXPECT_EQ((*first - w.initialArmPosture(model::Task::HotStab)).norm(), 0.0);

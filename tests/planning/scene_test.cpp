@@ -15,7 +15,7 @@ namespace {
 
 // The valve's pre-manipulation posture in the tank (its only collision-free IK branch).
 model::JointVector valvePre() {
-  const auto& w = test::tankModel()->world();
+  const auto& w = test::tankModel()->robot();
   const auto goals = planning::waypointSolutions(w, w.bMo(model::Task::Valve), -0.07);
   const planning::Scene scene = test::tankScene();
   for (const auto& q : goals)
@@ -27,7 +27,7 @@ model::JointVector valvePre() {
 
 TEST(Scene, KnownFreeConfigurations) {
   const planning::Scene scene = test::tankScene();
-  const auto& w = scene.model().world();
+  const auto& w = scene.model().robot();
   for (const auto task : {model::Task::Valve, model::Task::HotStab}) {
     EXPECT_TRUE(scene.isFree(w.initialArmPosture(task), w.initialJaw(task))) << model::taskName(task);
     EXPECT_FALSE(scene.deepestContact(w.initialArmPosture(task), 0.0).has_value());
@@ -38,7 +38,7 @@ TEST(Scene, KnownFreeConfigurations) {
 
 TEST(Scene, KnownCollidingConfigurations) {
   const planning::Scene scene = test::tankScene();
-  const auto& w = scene.model().world();
+  const auto& w = scene.model().robot();
   // The tool 5 cm behind the valve's front: the closed jaws are in the T-bar.
   const auto into = planning::waypointSolutions(w, w.bMo(model::Task::Valve), 0.05);
   ASSERT_FALSE(into.empty());
@@ -57,7 +57,7 @@ TEST(Scene, KnownCollidingConfigurations) {
 
 TEST(Scene, TheGripperMayTouchTheObjectItGrasps) {
   planning::Scene scene = test::tankScene();
-  const auto& w = scene.model().world();
+  const auto& w = scene.model().robot();
   const auto grasp = planning::waypointSolutions(w, w.bMo(model::Task::Valve), 0.03);
   ASSERT_FALSE(grasp.empty());
   EXPECT_FALSE(scene.isFree(grasp.front(), 0.0));
@@ -67,11 +67,11 @@ TEST(Scene, TheGripperMayTouchTheObjectItGrasps) {
 
 TEST(Scene, PenetrationDepthOfAJawPushedIntoABox) {
   // A box obstacle whose face is perpendicular to the valve's approach, `depth` short of the jaw tips.
-  const auto& tank = test::tankModel()->world();
+  const auto& tank = test::tankModel()->robot();
   const model::JointVector q = valvePre();
   ASSERT_EQ(q.size(), 4);
   const core::Pose bMe = model::tipPose(tank.arm, q);
-  const core::Pose bMp = tank.wMb().inverse() * tank.spec.panel.wMp;
+  const core::Pose bMp = tank.wMb().inverse() * tank.panel.wMp;
   // How far the gripper reaches beyond the end-effector point along the tool axis (the marker
   // plate on jaw 2 stands 5 mm proud of the jaw tips).
   std::array<core::Pose, planning::kMaxLinks> bMl;
@@ -93,9 +93,9 @@ TEST(Scene, PenetrationDepthOfAJawPushedIntoABox) {
 
 TEST(Scene, ABodyWhollyInsideAClosedObstacleIsInContact) {
   // A 30 cm cube around the gripper: the jaws touch none of its triangles, yet they are inside.
-  const auto& tank = test::tankModel()->world();
+  const auto& tank = test::tankModel()->robot();
   const model::JointVector q = valvePre();
-  const core::Pose bMp = tank.wMb().inverse() * tank.spec.panel.wMp;
+  const core::Pose bMp = tank.wMb().inverse() * tank.panel.wMp;
   const core::Pose bMe = model::tipPose(tank.arm, q);
   const auto world = test::worldWithBox(test::scratchDir("inside"), "cage", bMp.inverse() * bMe, {-0.15, -0.15, -0.15}, {0.15, 0.15, 0.15});
   const auto model = std::make_shared<planning::CollisionModel>(world);
@@ -133,7 +133,7 @@ TEST(Scene, ClearanceIsTheSmallestPairDistance) {
 }
 
 TEST(Scene, TheBelievedSceneFromTheTrueObjectPoseIsTheWorldsScene) {
-  const auto& w = test::tankModel()->world();
+  const auto& w = test::tankModel()->robot();
   for (const auto task : {model::Task::Valve, model::Task::HotStab}) {
     const planning::ScenePose a = planning::ScenePose::fromWorld(w);
     const planning::ScenePose b = planning::ScenePose::fromObjectEstimate(w, task, w.bMo(task));

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/random.hpp"
+#include "model/world.hpp"
 #include "planning/problem.hpp"
 #include "planning/scene.hpp"
 
@@ -12,8 +13,9 @@ namespace panelsim::test {
 
 inline std::filesystem::path sourceDir() { return PANELSIM_SOURCE_DIR; }
 
-inline std::shared_ptr<const model::World> loadShippedWorld(const std::string& name) {
-  return model::loadWorld(sourceDir() / "worlds" / name, sourceDir());
+// The robot model of a shipped world: what planning works on.
+inline std::shared_ptr<const model::RobotModel> loadShippedWorld(const std::string& name) {
+  return model::loadWorld(sourceDir() / "worlds" / name, sourceDir())->robot;
 }
 
 // The default tank world's collision model, built once for the test binary.
@@ -22,11 +24,11 @@ inline const std::shared_ptr<const planning::CollisionModel>& tankModel() {
   return model;
 }
 
-inline planning::Scene tankScene() { return planning::Scene(tankModel(), planning::ScenePose::fromWorld(tankModel()->world())); }
+inline planning::Scene tankScene() { return planning::Scene(tankModel(), planning::ScenePose::fromWorld(tankModel()->robot())); }
 
 // The valve's approach (initial posture → pre-manipulation, jaw closed) in a world.
 inline planning::PlanningProblem valveApproach(const std::shared_ptr<const planning::CollisionModel>& model) {
-  const auto& w = model->world();
+  const auto& w = model->robot();
   const planning::Scene scene(model, planning::ScenePose::fromWorld(w));
   auto a = planning::approachProblem(scene, model::Task::Valve, "pre_manipulation", w.initialArmPosture(model::Task::Valve), 0.0,
                                      w.bMo(model::Task::Valve));
@@ -71,14 +73,14 @@ inline void writeBoxObj(const std::filesystem::path& file, const core::Vec3& lo,
 }
 
 // A world file in `dir` that adds one box obstacle, `lo`..`hi` in the obstacle frame placed at pMx.
-inline std::shared_ptr<const model::World> worldWithBox(const std::filesystem::path& dir, const std::string& name, const core::Pose& pMx,
+inline std::shared_ptr<const model::RobotModel> worldWithBox(const std::filesystem::path& dir, const std::string& name, const core::Pose& pMx,
                                                         const core::Vec3& lo, const core::Vec3& hi) {
   writeBoxObj(dir / (name + ".obj"), lo, hi);
   const core::Vec3 xyz = pMx.translation(), rpy = core::rpyFromRotation(pMx.linear());
   std::ofstream(dir / (name + ".yaml")) << "panel:\n  obstacles:\n    - name: " << name << "\n      mesh: " << name << ".obj\n"
                                         << "      pose: {xyz: [" << xyz.x() << ", " << xyz.y() << ", " << xyz.z() << "], rpy: [" << rpy.x()
                                         << ", " << rpy.y() << ", " << rpy.z() << "]}\n";
-  return model::loadWorld(dir / (name + ".yaml"), sourceDir());
+  return model::loadWorld(dir / (name + ".yaml"), sourceDir())->robot;
 }
 
 }  // namespace panelsim::test

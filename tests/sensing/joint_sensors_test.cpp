@@ -21,6 +21,7 @@ TEST(JointSensors, ReadingIsTruthPlusOffsetPlusDriftQuantised) {
   model::EncoderSpec e;
   e.offset = {0.0, 0.1, -0.05, 0.0};
   e.drift = {0.01, 0.0, 0.0, 0.0};
+  e.noise = 0.0;  // quantisation alone here (the realistic default has noise)
   e.resolution = 0.001;
   e.offsetTime = 2.0;
   const auto world = worldWith(e);

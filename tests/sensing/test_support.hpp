@@ -17,9 +17,11 @@ inline std::shared_ptr<const model::World> defaultWorld() {
   return world;
 }
 
-// A world whose only marker, `size` m with the gripper's quiet zone, lies on the panel's face at
-// its origin: a state can then put the marker anywhere by moving the panel (see markerAt).
-inline std::shared_ptr<const model::World> singleMarkerWorld(const model::VisionSpec& vision = {}, double size = 0.05) {
+// A world whose only marker ("gripper", `size` m with the gripper's quiet zone) lies on the panel's
+// face at its origin: a state can then put the marker anywhere by moving the panel (see markerAt).
+// `deviations`: how the truth differs from that.
+inline std::shared_ptr<const model::World> singleMarkerWorld(const model::VisionSpec& vision = {}, double size = 0.05,
+                                                             const model::DeviationSpec& deviations = {}) {
   model::WorldSpec spec = model::defaultWorldSpec(sourceDir());
   model::MarkerSpec marker = spec.markers.front();
   marker.attachedTo = "panel";
@@ -27,7 +29,7 @@ inline std::shared_ptr<const model::World> singleMarkerWorld(const model::Vision
   marker.size = size;
   spec.markers = {marker};
   spec.vision = vision;
-  return model::compileWorld(spec);
+  return model::compileWorld(spec, deviations);
 }
 
 // A state of a singleMarkerWorld with the marker at cMm from the camera `camera`.

@@ -88,7 +88,7 @@ TEST(Referee, WaypointErrorsCompareTruthWithBeliefAndTarget) {
   sim::Referee r(w);
   // Put the arm exactly on the valve's manipulation waypoint (true world = world file here).
   const core::Vec3 target = w->waypointInBase(model::Task::Valve, w->task(model::Task::Valve).waypointOffset("manipulation"));
-  const auto solutions = w->analyticIk->solve(target, 0.0);
+  const auto solutions = w->robot->analyticIk->solve(target, 0.0);
   ASSERT_FALSE(solutions.empty());
   const model::TrueState s = restState(*w, solutions.front());
   r.waypoint(model::Task::Valve, "manipulation", target + core::Vec3(0.0, 0.03, 0.04), s);

@@ -21,8 +21,8 @@ study::StudySpec edgeStudy(const std::string& name) {
 }
 
 // Succeeds exactly while the valve's breakaway torque is at most 0.8 N·m: a known threshold.
-mission::TrialResult sharpTrial(std::shared_ptr<const model::World> world, const std::vector<model::Task>& tasks, std::uint64_t seed, double limit) {
-  mission::TrialResult r = test::standInTrial(world, tasks, seed, limit);
+trial::TrialResult sharpTrial(std::shared_ptr<const model::World> world, const std::vector<model::Task>& tasks, std::uint64_t seed, double limit) {
+  trial::TrialResult r = test::standInTrial(world, tasks, seed, limit);
   for (auto& t : r.tasks) t.success = world->spec.panel.valve.breakawayTorque <= 0.8;
   return r;
 }

@@ -56,6 +56,33 @@ TEST(StudySpec, BadFactorsAreLocatedErrors) {
   EXPECT_NE(studyError("tasks: both\ntrails: 3\n").find("study.yaml:3: trails: unknown key (did you mean 'trials'?)"), std::string::npos);
 }
 
+TEST(StudySpec, EveryDeviationKeyIsAFactorDownToOneComponentOfAPose) {
+  // Each key of the deviations: section (worlds/README.md), none of which tank.yaml writes out,
+  // and a world pose's component; each is tried on the loaded world.
+  const std::string body =
+      "tasks: valve\ntrials: 2\nfactors:\n"
+      "  deviations.panel.pose.rpy.2: {uniform: [-1deg, 1deg]}\n"
+      "  deviations.panel.valve.pose.xyz.1: {levels: [0, 0.01]}\n"
+      "  deviations.panel.hotstab.pose.rpy.0: {fixed: 2deg}\n"
+      "  deviations.panel.valve.range: {fixed: -0.1}\n"
+      "  deviations.markers.valve_marker.pose.xyz.1: {uniform: [0, 0.02]}\n"
+      "  deviations.markers.gripper.pose.rpy.1: {fixed: 3deg}\n"
+      "  deviations.markers.hotstab_marker.size: {fixed: 0.002}\n"
+      "  deviations.cameras.arm_camera.fx: {fixed: 4}\n"
+      "  deviations.cameras.arm_camera.cy: {fixed: -2}\n"
+      "  deviations.cameras.arm_camera.focal: {uniform: [0, 0.05]}\n"
+      "  deviations.cameras.arm_camera.distortion.0: {fixed: 0.01}\n"
+      "  deviations.cameras.arm_camera.pose.xyz.2: {fixed: 0.01}\n"
+      "  deviations.arm.joints.Shoulder.origin.xyz.0: {uniform: [0, 0.005]}\n"
+      "  deviations.arm.joints.Elbow.zero: {fixed: 0.5deg}\n"
+      "  panel.pose.rpy.2: {fixed: -89deg}\n";
+  EXPECT_EQ(studyError(body), "");
+  EXPECT_NE(studyError("factors:\n  deviations.markers.valve_maker.size: {fixed: 0.001}\n").find("the world has no marker of that name"),
+            std::string::npos);
+  EXPECT_NE(studyError("factors:\n  deviations.arm.joints.Knee.zero: {fixed: 0.1}\n").find("not a joint of"), std::string::npos);
+  EXPECT_NE(studyError("factors:\n  deviations.panel.valve.range: {fixed: -2}\n").find("leaves the valve a range of"), std::string::npos);
+}
+
 TEST(StudySpec, FactorsAreCheckedTogether) {
   // The minimum alone would put the default mean (0) outside [min, max]; with the mean factor
   // beside it every value it can take is valid.

@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "mission/trial_result.hpp"
+#include "trial/trial_result.hpp"
 #include "model/world.hpp"
 
 namespace panelsim::test {
@@ -28,12 +28,12 @@ inline std::filesystem::path writeStudy(const std::filesystem::path& dir, const 
 
 // Succeeds unless the valve's breakaway torque is above 0.8 or the seed says otherwise; its
 // numbers depend on the world and the seed only, like a real trial's.
-inline mission::TrialResult standInTrial(std::shared_ptr<const model::World> world, const std::vector<model::Task>& tasks, std::uint64_t seed,
+inline trial::TrialResult standInTrial(std::shared_ptr<const model::World> world, const std::vector<model::Task>& tasks, std::uint64_t seed,
                                          double) {
-  mission::TrialResult r;
+  trial::TrialResult r;
   r.seed = seed;
   for (const model::Task task : tasks) {
-    mission::TaskOutcome t;
+    trial::TaskOutcome t;
     t.task = model::taskName(task);
     t.success = world->spec.panel.valve.breakawayTorque <= 0.8 && seed % 5 != 0;
     if (!t.success) {

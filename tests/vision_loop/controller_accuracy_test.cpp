@@ -44,7 +44,7 @@ std::vector<double> correctedErrors(model::VisionMode mode, int postures, std::v
   std::vector<double> errors;
   for (int trial = 0; trial < postures; ++trial) {
     Sensors sensors(world, 100 + trial);
-    control::VisualKinematicController vkc(world);
+    control::VisualKinematicController vkc(world->robot);
     const model::JointVector q0 = world->initialArmPosture(model::Task::Valve);
     if (!vkc.initialise(sensors.measure(sensing::kinematicState(*world, q0, 0.0, world->spec.vehicle.wMa, 0.0), true))) {
       ADD_FAILURE() << "the marker is not detected in the initial posture";
@@ -78,4 +78,23 @@ TEST(ControllerAccuracy, CancelsFiveDegreeOffsetsInEveryMode) {
     EXPECT_LT(worst, mode == model::VisionMode::Ideal ? 0.01 : mode == model::VisionMode::Image ? 0.02 : 0.025);
     EXPECT_GT(*std::min_element(raw.begin(), raw.end()), 0.05);
   }
+}
+
+TEST(VisualKinematicController, CalibratesTheCameraWhereItIsMountedNotWhereItWasDrawn) {
+  // The camera mounted 2.7 cm and 2° off its drawing: initialising on the gripper marker with a
+  // calibrated arm finds bMc = the true mount (nominal · deviation), whatever the robot model says.
+  model::WorldSpec spec = model::defaultWorldSpec(PANELSIM_SOURCE_DIR);
+  spec.vision.mode = model::VisionMode::Ideal;
+  spec.sensors = model::SensorsMode::Ideal;  // exact encoders too: the calibration is then exact
+  model::DeviationSpec d;
+  d.cameras["arm_camera"].pose = core::makePose({0.02, -0.01, 0.015}, {0.01, -0.02, 0.03});
+  const auto world = model::compileWorld(spec, d);
+  Sensors sensors(world, 1);
+  control::VisualKinematicController vkc(world->robot);
+  const model::JointVector q0 = world->initialArmPosture(model::Task::Valve);
+  ASSERT_TRUE(vkc.initialise(sensors.measure(sensing::kinematicState(*world, q0, 0.0), true)));
+  const core::Pose trueBMc = world->spec.cameras.front().pose;  // mounted on the arm base
+  EXPECT_LT((vkc.bMc().translation() - trueBMc.translation()).norm(), 2e-4);
+  EXPECT_LT(core::rotationAngleBetween(vkc.bMc().linear(), trueBMc.linear()), 1e-3);
+  EXPECT_GT((world->robot->cameras.front().pose.translation() - trueBMc.translation()).norm(), 0.025);
 }

@@ -34,7 +34,7 @@ TEST(RandomMotion, ControllerNeverWorseThanEncodersAndRecoversAfterALoss) {
     const auto world = model::compileWorld(spec);
     sensing::JointSensors joints(world, seed);
     sensing::CameraSensor camera(world, "arm_camera", seed);
-    control::VisualKinematicController vkc(world);
+    control::VisualKinematicController vkc(world->robot);
 
     model::JointVector q = world->initialArmPosture(model::Task::Valve), velocity = model::JointVector::Zero(4);
     double worstExcess = -1.0, lossError = 0.0, recovered = -1.0;

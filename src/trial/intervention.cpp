@@ -1,9 +1,9 @@
-#include "mission/intervention.hpp"
+#include "trial/intervention.hpp"
 
 #include "mission/procedures.hpp"
 #include "sim/simulation.hpp"
 
-namespace panelsim::mission {
+namespace panelsim::trial {
 
 Intervention runIntervention(std::shared_ptr<const model::World> world, const std::vector<model::Task>& tasks, std::uint64_t seed,
                              const InterventionOptions& options) {
@@ -12,19 +12,21 @@ Intervention runIntervention(std::shared_ptr<const model::World> world, const st
   if (tasks.empty()) return out;
   sim::Simulation sim(world, seed, options.record);
   sim.placeArm(tasks.front());
-  RobotController robot(world);
-  Executive executive(sim, robot, *world, options.timeLimit, options.onPhase);
+  // The robot gets its own model of the world and the port, never the truth.
+  const std::shared_ptr<const model::RobotModel> belief = world->robot;
+  mission::RobotController robot(belief);
+  mission::Executive executive(sim, robot, *belief, options.timeLimit, options.onPhase);
   // The collision geometry is built only when an approach is planned.
   std::shared_ptr<const planning::CollisionModel> collisions;
-  if (world->spec.controller.approach == model::ApproachMode::Planned) collisions = std::make_shared<planning::CollisionModel>(world);
-  ProcedureContext context{executive, robot, *world, collisions, seed};
+  if (belief->controller.approach == model::ApproachMode::Planned) collisions = std::make_shared<planning::CollisionModel>(belief);
+  mission::ProcedureContext context{executive, robot, *belief, collisions, seed};
   for (std::size_t i = 0; i < tasks.size(); ++i) {
     const model::Task task = tasks[i];
     const double start = sim.time();
     sim.beginTask(task);
     bool completed = false, stopped = false;
     try {
-      completed = runProcedure(task, i == 0, context);
+      completed = mission::runProcedure(task, i == 0, context);
     } catch (const sim::WorldStopped& e) {
       executive.abort(e.what());
       stopped = true;
@@ -34,7 +36,7 @@ Intervention runIntervention(std::shared_ptr<const model::World> world, const st
     outcome.task = model::taskName(task);
     outcome.duration = sim.time() - start;
     outcome.success = completed && verdict.success;
-    if (const PhaseRecord* failed = executive.failure()) {
+    if (const mission::PhaseRecord* failed = executive.failure()) {
       outcome.failedPhase = failed->name;
       outcome.reason = failed->reason;
     } else if (!verdict.success) {
@@ -45,6 +47,7 @@ Intervention runIntervention(std::shared_ptr<const model::World> world, const st
     if (stopped) break;  // the tasks after it cannot run in a stopped world
   }
   out.result.phases = executive.phases();
+  out.result.objectBeliefs = executive.objectBeliefs();
   out.result.waypointErrors = sim.referee().waypointErrors();
   out.result.contacts = sim.referee().contacts();
   out.result.simulatedTime = sim.time();
@@ -53,4 +56,4 @@ Intervention runIntervention(std::shared_ptr<const model::World> world, const st
   return out;
 }
 
-}  // namespace panelsim::mission
+}  // namespace panelsim::trial

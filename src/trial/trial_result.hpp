@@ -6,19 +6,13 @@
 #include <string>
 #include <vector>
 
+#include "mission/object_belief.hpp"
+#include "mission/phase_record.hpp"
 #include "sim/referee.hpp"
 
-namespace panelsim::mission {
+namespace panelsim::trial {
 
-struct PhaseRecord {
-  std::string task;   // "valve" or "hotstab"
-  std::string name;   // the paper's step: "reach_pre_manipulation", "turn_right", ...
-  double start = 0.0; // s of simulated time
-  double end = 0.0;
-  bool ok = true;
-  std::string reason;  // why it failed, when it did
-};
-
+using mission::PhaseRecord;
 // End-effector errors at the waypoints, as the referee measured them from the truth.
 using WaypointError = sim::WaypointError;
 
@@ -36,6 +30,7 @@ struct TrialResult {
   std::vector<PhaseRecord> phases;
   std::vector<WaypointError> waypointErrors;
   std::vector<sim::Contact> contacts;  // the arm contacts the referee saw begin
+  std::vector<mission::ObjectBelief> objectBeliefs;  // where the robot believed each object was, in order
   double simulatedTime = 0.0;  // s
   bool success() const {
     for (const auto& t : tasks)
@@ -44,4 +39,4 @@ struct TrialResult {
   }
 };
 
-}  // namespace panelsim::mission
+}  // namespace panelsim::trial

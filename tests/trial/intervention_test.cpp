@@ -1,7 +1,7 @@
 // Whole trials of the intervention (runIntervention): the shipped worlds, encoder offsets with and
 // without the visual kinematic controller, a valve out of reach, the phase records, determinism.
 // Each trial simulates 20–50 s of a Bullet world: about 1–3 s of wall time.
-#include "mission/intervention.hpp"
+#include "trial/intervention.hpp"
 
 #include <gtest/gtest.h>
 
@@ -38,15 +38,15 @@ const std::vector<std::string> kHotstabPhasesAfterValve{"move_to_initial_posture
                                                         "relocate_socket",         "stop_object_service", "plug",
                                                         "release",                 "back_to_pre_manipulation"};
 
-mission::Intervention run(std::shared_ptr<const model::World> world, const std::vector<model::Task>& tasks, std::uint64_t seed,
+trial::Intervention run(std::shared_ptr<const model::World> world, const std::vector<model::Task>& tasks, std::uint64_t seed,
                           bool record = false) {
-  mission::InterventionOptions options;
+  trial::InterventionOptions options;
   options.record = record;
-  return mission::runIntervention(std::move(world), tasks, seed, options);
+  return trial::runIntervention(std::move(world), tasks, seed, options);
 }
 
 // What went wrong, for the failure messages.
-std::string describe(const mission::TrialResult& r) {
+std::string describe(const trial::TrialResult& r) {
   std::ostringstream s;
   s << "seed " << r.seed << ":";
   for (const auto& t : r.tasks) {
@@ -55,28 +55,28 @@ std::string describe(const mission::TrialResult& r) {
   return s.str();
 }
 
-std::vector<std::string> phaseNames(const mission::TrialResult& r, const std::string& task) {
+std::vector<std::string> phaseNames(const trial::TrialResult& r, const std::string& task) {
   std::vector<std::string> names;
   for (const auto& p : r.phases)
     if (p.task == task) names.push_back(p.name);
   return names;
 }
 
-const mission::PhaseRecord* findPhase(const mission::TrialResult& r, const std::string& task, const std::string& name) {
+const mission::PhaseRecord* findPhase(const trial::TrialResult& r, const std::string& task, const std::string& name) {
   for (const auto& p : r.phases)
     if (p.task == task && p.name == name) return &p;
   return nullptr;
 }
 
 // The first error recorded at a waypoint of a task (pre_manipulation is also the way back).
-const mission::WaypointError* waypointError(const mission::TrialResult& r, const std::string& task, const std::string& waypoint) {
+const trial::WaypointError* waypointError(const trial::TrialResult& r, const std::string& task, const std::string& waypoint) {
   for (const auto& e : r.waypointErrors)
     if (e.task == task && e.waypoint == waypoint) return &e;
   return nullptr;
 }
 
 // Every phase has a start and an end, in order, without gaps or overlaps, within the trial.
-void expectPhasesInOrder(const mission::TrialResult& r) {
+void expectPhasesInOrder(const trial::TrialResult& r) {
   ASSERT_FALSE(r.phases.empty());
   EXPECT_DOUBLE_EQ(r.phases.front().start, 0.0);
   for (std::size_t i = 0; i < r.phases.size(); ++i) {
@@ -108,8 +108,8 @@ std::string worldSeedName(const ::testing::TestParamInfo<WorldSeed>& info) {
 class BothTasksIn : public ::testing::TestWithParam<WorldSeed> {};
 
 TEST_P(BothTasksIn, BothTasksSucceedThroughEveryPhase) {
-  const mission::Intervention out = run(loadWorld(GetParam().world), kBoth, GetParam().seed);
-  const mission::TrialResult& r = out.result;
+  const trial::Intervention out = run(loadWorld(GetParam().world), kBoth, GetParam().seed);
+  const trial::TrialResult& r = out.result;
   EXPECT_EQ(r.seed, GetParam().seed);
   ASSERT_EQ(r.tasks.size(), 2u);
   EXPECT_EQ(r.tasks[0].task, "valve");
@@ -156,8 +156,8 @@ INSTANTIATE_TEST_SUITE_P(Intervention, BothTasksIn,
 class ValveIn : public ::testing::TestWithParam<WorldSeed> {};
 
 TEST_P(ValveIn, TheValveIsOpenedAndClosed) {
-  const mission::Intervention out = run(loadWorld(GetParam().world), kValve, GetParam().seed);
-  const mission::TrialResult& r = out.result;
+  const trial::Intervention out = run(loadWorld(GetParam().world), kValve, GetParam().seed);
+  const trial::TrialResult& r = out.result;
   ASSERT_EQ(r.tasks.size(), 1u);
   EXPECT_TRUE(r.tasks[0].success) << GetParam().world << " " << describe(r);
   EXPECT_EQ(phaseNames(r, "valve"), kValvePhases);
@@ -186,8 +186,8 @@ std::vector<model::Override> offsets(bool vkc) {
 }
 
 TEST(Intervention, WithEncoderOffsetsTheVisualControllerSucceedsAndWithoutItTheErrorIsLarger) {
-  const mission::Intervention with = run(loadWorld("tank", offsets(true)), kBoth, 1);
-  const mission::Intervention without = run(loadWorld("tank", offsets(false)), kValve, 1);
+  const trial::Intervention with = run(loadWorld("tank", offsets(true)), kBoth, 1);
+  const trial::Intervention without = run(loadWorld("tank", offsets(false)), kValve, 1);
   EXPECT_TRUE(with.result.success()) << describe(with.result);
   // The premise: calibrated before the offsets appeared.
   ASSERT_NE(findPhase(with.result, "valve", "initialise"), nullptr);
@@ -196,8 +196,8 @@ TEST(Intervention, WithEncoderOffsetsTheVisualControllerSucceedsAndWithoutItTheE
   EXPECT_LT(findPhase(without.result, "valve", "initialise")->end, kOffsetTime);
 
   for (const auto& e : with.result.waypointErrors) EXPECT_LT(e.believedError, 0.02) << e.task << " " << e.waypoint;
-  const mission::WaypointError* corrected = waypointError(with.result, "valve", "manipulation");
-  const mission::WaypointError* uncorrected = waypointError(without.result, "valve", "manipulation");
+  const trial::WaypointError* corrected = waypointError(with.result, "valve", "manipulation");
+  const trial::WaypointError* uncorrected = waypointError(without.result, "valve", "manipulation");
   ASSERT_NE(corrected, nullptr);
   ASSERT_NE(uncorrected, nullptr) << "without the controller the robot never believed it reached the manipulation waypoint: "
                                   << describe(without.result);
@@ -215,8 +215,8 @@ TEST(Intervention, WithEncoderOffsetsTheVisualControllerSucceedsAndWithoutItTheE
 // The paper's flow as published: the socket located once, before manipulation.
 
 TEST(Intervention, WithoutRelocationTheHotStabFollowsThePapersFlow) {
-  const mission::Intervention out = run(loadWorld("tank", {{"controller.relocate_socket", "false"}}), kBoth, 1);
-  const mission::TrialResult& r = out.result;
+  const trial::Intervention out = run(loadWorld("tank", {{"controller.relocate_socket", "false"}}), kBoth, 1);
+  const trial::TrialResult& r = out.result;
   EXPECT_TRUE(r.success()) << describe(r);
   std::vector<std::string> paper = kHotstabPhasesAfterValve;
   paper.erase(std::find(paper.begin(), paper.end(), "relocate_socket"), std::find(paper.begin(), paper.end(), "plug"));
@@ -228,25 +228,26 @@ TEST(Intervention, WithoutRelocationTheHotStabFollowsThePapersFlow) {
 // reach, the manipulation waypoint not.
 
 TEST(Intervention, AValveOutOfReachFailsCleanlyWithItsPhaseAndReason) {
-  const model::WorldSpec tank = model::readWorldSpec(worldFile("tank"), PANELSIM_SOURCE_DIR);
+  const model::WorldSpec tank = model::readWorldFile(worldFile("tank"), PANELSIM_SOURCE_DIR).nominal;
   const core::Vec3 p = tank.panel.wMp.translation() + core::Vec3(0.12, 0.0, 0.0);
   std::ostringstream xyz;
   xyz << "[" << p.x() << ", " << p.y() << ", " << p.z() << "]";
   const auto world = loadWorld("tank", {{"panel.pose.xyz", xyz.str()}});
 
   // The premise, from the robot's own model: pre-manipulation reachable, manipulation not.
-  const core::Pose bMo = world->bMo(model::Task::Valve);
+  const model::RobotModel& robot = *world->robot;
+  const core::Pose bMo = robot.bMo(model::Task::Valve);
   const auto ik = [&](const std::string& waypoint) {
-    const core::Vec3 target = world->waypointInBase(model::Task::Valve, world->task(model::Task::Valve).waypointOffset(waypoint));
-    return model::solvePoseIk(world->arm, core::poseFromRt(bMo.linear(), target), world->initialArmPosture(model::Task::Valve),
-                              world->analyticIk ? &*world->analyticIk : nullptr);
+    const core::Vec3 target = robot.waypointInBase(model::Task::Valve, robot.task(model::Task::Valve).waypointOffset(waypoint));
+    return model::solvePoseIk(robot.arm, core::poseFromRt(bMo.linear(), target), robot.initialArmPosture(model::Task::Valve),
+                              robot.analyticIk ? &*robot.analyticIk : nullptr);
   };
   ASSERT_TRUE(ik("pre_manipulation").solved());
   ASSERT_FALSE(ik("manipulation").solved());
 
-  mission::Intervention out;
+  trial::Intervention out;
   ASSERT_NO_THROW(out = run(world, kValve, 1));
-  const mission::TrialResult& r = out.result;
+  const trial::TrialResult& r = out.result;
   ASSERT_EQ(r.tasks.size(), 1u);
   EXPECT_FALSE(r.success());
   EXPECT_FALSE(r.tasks[0].success);
@@ -266,13 +267,119 @@ TEST(Intervention, AValveOutOfReachFailsCleanlyWithItsPhaseAndReason) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// The robot's tuning is in the world file (controller.*): two of its timings, set longer, show in
+// the phases they time.
+
+TEST(Intervention, TheRobotsTimingsAreWorldKeys) {
+  const trial::TrialResult r =
+      run(loadWorld("tank", {{"controller.locate_time", "2.5"}, {"controller.gripper_settle_time", "1.5"}}), kValve, 1).result;
+  EXPECT_TRUE(r.success()) << describe(r);
+  const trial::TrialResult d = run(loadWorld("tank"), kValve, 1).result;
+  const auto duration = [](const trial::TrialResult& t, const char* phase) {
+    const mission::PhaseRecord* p = findPhase(t, "valve", phase);
+    return p ? p->end - p->start : -1.0;
+  };
+  EXPECT_GE(duration(r, "locate_object"), 2.5);
+  EXPECT_LT(duration(d, "locate_object"), 2.0);
+  EXPECT_GE(duration(r, "open_gripper"), 1.5);
+  EXPECT_LT(duration(d, "open_gripper"), 1.5);  // the jaw's travel (~0.6 s) and the default 0.3 s settle
+}
+
+// ---------------------------------------------------------------------------------------------
+// Deviations: the robot believes the world file's nominal scene, the truth differs from it. Each
+// test runs the valve (seed 1) with one deviation and compares the manipulation waypoint's errors
+// with the same trial without it, against the deviation's closed form: a true error vector e0
+// plus a displacement d has a norm within |e0| of |d| (the trajectories then differ a little, so
+// 3 mm more are allowed). The closed forms are of the deviation alone: these trials have ideal
+// joint sensors (the realistic ones' quantisation and noise move e0 by a few mm from one
+// trajectory to another; the shipped worlds' tests above keep them).
+
+constexpr double kSlack = 0.003;  // m
+
+const trial::WaypointError& valveManipulation(std::vector<model::Override> deviation, trial::TrialResult& keep) {
+  deviation.emplace_back("sensors", "ideal");
+  keep = run(loadWorld("tank", deviation), kValve, 1).result;
+  const trial::WaypointError* e = waypointError(keep, "valve", "manipulation");
+  if (!e) throw std::runtime_error("the manipulation waypoint was not reached: " + describe(keep));
+  return *e;
+}
+
+const trial::WaypointError& withoutDeviations() {
+  static trial::TrialResult r;
+  static const trial::WaypointError& e = valveManipulation({}, r);
+  return e;
+}
+
+TEST(Intervention, AMarkerGluedOffItsDrawingPutsTheHandOffTheValveByTheOffset) {
+  // 20 mm along the valve marker's own x (across its plate): the robot locates the valve 20 mm
+  // off, reaches where it believes it is, and knows where its hand is.
+  trial::TrialResult r;
+  const trial::WaypointError& e = valveManipulation({{"deviations.markers.valve_marker.pose", "{xyz: [0.02, 0, 0]}"}}, r);
+  const trial::WaypointError& e0 = withoutDeviations();
+  EXPECT_LT(e.believedError, 0.01);
+  EXPECT_NEAR(e.targetError, 0.02, e0.targetError + kSlack) << "without the deviation " << e0.targetError;
+  EXPECT_GT(e.targetError, e0.targetError + 0.01);
+}
+
+TEST(Intervention, AMarkerGluedUpItsPlateIntoTheBoardIsNotSeen) {
+  // The panel markers lean on their plates at 45°, their y running up the plate toward the board:
+  // 20 mm that way (the issue's example) puts the marker's upper edge inside the board (closed
+  // form below), so the object marker is not seen and the valve is not located.
+  const auto world = loadWorld("tank", {{"deviations.markers.valve_marker.pose", "{xyz: [0, 0.02, 0]}"}});
+  for (const auto& k : world->spec.markers) {
+    if (k.name != "valve_marker") continue;
+    const double h = 0.5 * k.size;
+    EXPECT_LT((k.pose * core::Vec3(-h, h, 0.0)).z(), -0.002);  // pMk: z out of the board's face
+    EXPECT_LT((k.pose * core::Vec3(h, h, 0.0)).z(), -0.002);
+  }
+  const trial::TrialResult r = run(world, kValve, 1).result;
+  ASSERT_EQ(r.tasks.size(), 1u);
+  EXPECT_EQ(r.tasks[0].failedPhase, "locate_object") << describe(r);
+  EXPECT_NE(r.tasks[0].reason.find("the object marker was not seen"), std::string::npos) << r.tasks[0].reason;
+}
+
+TEST(Intervention, AValveMountedOffItsDrawingIsMissedByTheOffset) {
+  // The valve 10 mm along its T-bar from where the drawing (and so its marker's kMo) puts it.
+  trial::TrialResult r;
+  const trial::WaypointError& e = valveManipulation({{"deviations.panel.valve.pose", "{xyz: [0, 0.01, 0]}"}}, r);
+  const trial::WaypointError& e0 = withoutDeviations();
+  EXPECT_LT(e.believedError, 0.01);
+  EXPECT_NEAR(e.targetError, 0.01, e0.targetError + kSlack) << "without the deviation " << e0.targetError;
+  EXPECT_TRUE(r.success()) << describe(r);  // the jaws still straddle the 9 cm bar
+}
+
+TEST(Intervention, ACameraMountedOffItsDrawingIsCalibratedAway) {
+  // The robot never uses the drawn mount: it calibrates bMc on the gripper marker with the arm
+  // calibrated, so the true mount is what it works with, and nothing changes but the noise.
+  trial::TrialResult r;
+  const trial::WaypointError& e = valveManipulation({{"deviations.cameras.arm_camera.pose", "{xyz: [0.02, 0, 0]}"}}, r);
+  const trial::WaypointError& e0 = withoutDeviations();
+  EXPECT_LT(e.believedError, 0.01);
+  EXPECT_NEAR(e.targetError, e0.targetError, kSlack);
+  EXPECT_TRUE(r.success()) << describe(r);
+}
+
+TEST(Intervention, AnUpperArmLongerThanDrawnShiftsTheBeliefOfHandAndValveAlike) {
+  // Elbow's origin 20 mm out along its x. The calibration bMc = DK(q0)·cMe⁻¹ with the drawn arm
+  // carries the kinematic error E0 = DK_drawn(q0)·DK_built(q0)⁻¹ (a translation by the offset turned
+  // into the base, |δ| = 20 mm) into bMc, so both the hand (bMc·cMe) and the valve (bMc·cMo) are
+  // believed E0 off: the believed error is |δ|, the hand still meets the valve.
+  trial::TrialResult r;
+  const trial::WaypointError& e = valveManipulation({{"deviations.arm.joints.Elbow.origin", "{xyz: [0.02, 0, 0]}"}}, r);
+  const trial::WaypointError& e0 = withoutDeviations();
+  EXPECT_NEAR(e.believedError, 0.02, e0.believedError + kSlack) << "without the deviation " << e0.believedError;
+  EXPECT_NEAR(e.targetError, e0.targetError, kSlack);
+  EXPECT_TRUE(r.success()) << describe(r);
+}
+
+// ---------------------------------------------------------------------------------------------
 // Determinism: a trial is a function of (world, seed). The harbour draws from every stream (the
 // current, the corner noise, the docked base).
 
 TEST(Intervention, TheSameSeedGivesTheSameTrial) {
   const auto world = loadWorld("harbour");
-  const mission::Intervention a = run(world, kValve, 1, true);
-  const mission::Intervention b = run(world, kValve, 1, true);
+  const trial::Intervention a = run(world, kValve, 1, true);
+  const trial::Intervention b = run(world, kValve, 1, true);
   ASSERT_TRUE(a.result.success()) << describe(a.result);
 
   EXPECT_EQ(a.result.simulatedTime, b.result.simulatedTime);
@@ -304,7 +411,7 @@ TEST(Intervention, TheSameSeedGivesTheSameTrial) {
   }
 
   // And the seed matters: another one draws other noise.
-  const mission::Intervention c = run(world, kValve, 3);
+  const trial::Intervention c = run(world, kValve, 3);
   ASSERT_FALSE(c.result.waypointErrors.empty());
   EXPECT_NE(a.result.waypointErrors.front().believedError, c.result.waypointErrors.front().believedError);
 }
