@@ -10,7 +10,7 @@
 #include <chrono>
 #include <filesystem>
 
-#include "mission/intervention.hpp"
+#include "trial/intervention.hpp"
 #include "model/world.hpp"
 #include "replay/page.hpp"
 
@@ -24,10 +24,10 @@ double since(Clock::time_point start) { return std::chrono::duration<double>(Clo
 void replayOfABothTaskRun(benchmark::State& state) {
   const std::string root = PANELSIM_SOURCE_DIR;
   const auto world = model::loadWorld(root + "/worlds/tank.yaml", root);
-  mission::InterventionOptions options;
+  trial::InterventionOptions options;
   options.record = true;
   auto start = Clock::now();
-  const mission::Intervention run = mission::runIntervention(world, {model::Task::Valve, model::Task::HotStab}, 1, options);
+  const trial::Intervention run = trial::runIntervention(world, {model::Task::Valve, model::Task::HotStab}, 1, options);
   const double trial = since(start);
   nlohmann::json trialJson = {{"seed", 1}, {"success", run.result.success()}, {"tasks", nlohmann::json::array()},
                               {"phases", nlohmann::json::array()}, {"contacts", nlohmann::json::array()}};

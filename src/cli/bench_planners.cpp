@@ -60,7 +60,8 @@ planning::BenchmarkOptions benchmarkOptions(const BenchArgs& args) {
 
 // --family: the problems are sampled (their seed is the benchmark's), then benchmarked as usual.
 void runFamily(const BenchArgs& args) {
-  const auto family = planning::loadFamily(args.family, dataDir());
+  const auto family = planning::loadFamily(args.family, dataDir(),
+                                          [](const std::filesystem::path& world) { return model::loadWorld(world, dataDir())->robot; });
   const auto planners = planning::loadPlannerSet(args.planners.empty() ? defaultPlannerSet() : std::filesystem::path(args.planners));
   const auto options = benchmarkOptions(args);
   std::fprintf(stderr, "bench-planners: sampling %d problems of the family %s\n", args.problems, family.name.c_str());

@@ -37,16 +37,17 @@ std::vector<ClutterBlock> cageBlocks(const std::string& name, const core::Pose& 
           block("wall_bottom", {-s + wall, -s, z1}, {s - wall, -s + wall, back})};
 }
 
-std::shared_ptr<const model::World> withClutter(const model::World& world, const core::Pose& wMp, const std::vector<ClutterBlock>& blocks) {
-  auto out = std::make_shared<model::World>(world);
-  out->spec.panel.wMp = wMp;
+std::shared_ptr<const model::RobotModel> withClutter(const model::RobotModel& robot, const core::Pose& wMp,
+                                                     const std::vector<ClutterBlock>& blocks) {
+  auto out = std::make_shared<model::RobotModel>(robot);
+  out->panel.wMp = wMp;
   for (const ClutterBlock& b : blocks) {
-    for (const auto& o : out->spec.panel.obstacles)
+    for (const auto& o : out->panel.obstacles)
       if (o.name == b.name) throw core::InputError("clutter block '" + b.name + "': the name is taken by another obstacle");
     model::ObstacleSpec o;
     o.name = b.name;
     o.pMx = b.pMx;
-    out->spec.panel.obstacles.push_back(o);
+    out->panel.obstacles.push_back(o);
     out->obstacleMeshes.push_back(blockMesh(b.size, "generated block " + b.name));
   }
   return out;

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "model/world.hpp"
+#include "model/robot_model.hpp"
 
 namespace panelsim::planning {
 
@@ -38,6 +38,7 @@ std::vector<ClutterBlock> cageBlocks(const std::string& name, const core::Pose& 
 
 // A copy of `world` with the panel at wMp and the blocks added to its panel obstacles. Throws
 // core::InputError when a block's name is taken.
-std::shared_ptr<const model::World> withClutter(const model::World& world, const core::Pose& wMp, const std::vector<ClutterBlock>& blocks);
+std::shared_ptr<const model::RobotModel> withClutter(const model::RobotModel& robot, const core::Pose& wMp,
+                                                     const std::vector<ClutterBlock>& blocks);
 
 }  // namespace panelsim::planning

@@ -70,7 +70,7 @@ ClutterSpec readClutter(YamlMap& e) {
   return c;
 }
 
-FamilyApproach readApproach(const YamlMap& m, const std::string& key, const std::string& label, const model::World& world) {
+FamilyApproach readApproach(const YamlMap& m, const std::string& key, const std::string& label, const model::RobotModel& world) {
   FamilyApproach a;
   a.label = label;
   const auto split = label.find('_');
@@ -89,7 +89,7 @@ FamilyApproach readApproach(const YamlMap& m, const std::string& key, const std:
 
 }  // namespace
 
-FamilySpec loadFamily(const std::filesystem::path& file, const std::filesystem::path& dataDir) {
+FamilySpec loadFamily(const std::filesystem::path& file, const std::filesystem::path& dataDir, const RobotLoader& loadRobot) {
   YamlMap m = YamlMap::loadFile(file);
   FamilySpec f;
   f.source = file;
@@ -99,7 +99,7 @@ FamilySpec loadFamily(const std::filesystem::path& file, const std::filesystem::
     throw m.error("name", "expected lower-case letters, digits and _ (it names the output files)");
   std::filesystem::path world = dataDir / "worlds" / "tank.yaml";
   m.readPath("world", world);
-  f.world = model::loadWorld(world, dataDir);
+  f.world = loadRobot(world);
 
   m.require("problems");
   const YAML::Node problems = m.take("problems");

@@ -3,12 +3,13 @@
 // is in planners/README.md): which approach problems of which world, how the panel's pose varies,
 // and what clutter is placed on the panel. problem_family.hpp samples problems from it.
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "core/random.hpp"
-#include "model/world.hpp"
+#include "model/robot_model.hpp"
 
 namespace panelsim::planning {
 
@@ -47,15 +48,19 @@ struct ClutterSpec {
 struct FamilySpec {
   std::string name;                            // "cage"
   std::filesystem::path source;                // the family file
-  std::shared_ptr<const model::World> world;   // the world the problems are posed in
+  std::shared_ptr<const model::RobotModel> world;  // the world the problems are posed in, as drawn
   std::vector<FamilyApproach> approaches;      // one drawn per problem
   Range panelX, panelY, panelZ, panelYaw;      // panel offsets in its own frame: wMp · (x, y, z, yaw about z)
   std::vector<ClutterSpec> clutter;
 };
 
-// Reads a family file and loads its world (relative to the file; default worlds/tank.yaml under
-// dataDir). Bad input (an unknown key or obstacle kind, a range written [hi, lo], a waypoint the
+// The robot's model of a world file (planning may not load the truth: the caller, cli or a test,
+// loads the world and hands over its robot model).
+using RobotLoader = std::function<std::shared_ptr<const model::RobotModel>(const std::filesystem::path& worldFile)>;
+
+// Reads a family file and loads its world with loadRobot (relative to the file; default
+// worlds/tank.yaml under dataDir). Bad input (an unknown key or obstacle kind, a range written [hi, lo], a waypoint the
 // task does not have, a window wider than its cage) throws core::InputError at file:line: key.
-FamilySpec loadFamily(const std::filesystem::path& file, const std::filesystem::path& dataDir);
+FamilySpec loadFamily(const std::filesystem::path& file, const std::filesystem::path& dataDir, const RobotLoader& loadRobot);
 
 }  // namespace panelsim::planning

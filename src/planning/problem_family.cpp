@@ -33,7 +33,7 @@ struct Draw {
   }
 };
 
-std::vector<ClutterBlock> placeClutter(const ClutterSpec& c, const model::World& world, Draw& draw, std::optional<double>& opening) {
+std::vector<ClutterBlock> placeClutter(const ClutterSpec& c, const model::RobotModel& world, Draw& draw, std::optional<double>& opening) {
   std::vector<ClutterBlock> blocks;
   if (c.kind == ClutterKind::Cage) {
     const double w = draw(c.name + ".opening", c.opening);
@@ -89,7 +89,7 @@ Difficulty straightPathDifficulty(const PlanningProblem& problem) {
 FamilySample sampleFamily(const FamilySpec& family, int count, std::uint64_t seed, const std::function<void(const std::string&)>& progress) {
   FamilySample out;
   const int maxDraws = std::max(50, 20 * count);
-  const core::Pose wMp0 = family.world->spec.panel.wMp;
+  const core::Pose wMp0 = family.world->panel.wMp;
   while (static_cast<int>(out.problems.size()) < count) {
     if (out.draws == maxDraws) {
       std::map<std::string, int> reasons;

@@ -16,7 +16,7 @@ std::string errorOf(const std::string& name, const std::string& text) {
   const auto file = test::scratchDir("family_spec") / (name + ".yaml");
   std::ofstream(file) << text;
   try {
-    planning::loadFamily(file, test::sourceDir());
+    planning::loadFamily(file, test::sourceDir(), test::loadRobot);
   } catch (const core::InputError& e) {
     return e.what();
   }
@@ -28,13 +28,13 @@ std::string at(const std::string& name, int line) { return (test::scratchDir("fa
 }  // namespace
 
 TEST(FamilySpec, TheShippedFamiliesLoad) {
-  const auto cage = planning::loadFamily(test::sourceDir() / "planners" / "families" / "cage.yaml", test::sourceDir());
+  const auto cage = planning::loadFamily(test::sourceDir() / "planners" / "families" / "cage.yaml", test::sourceDir(), test::loadRobot);
   EXPECT_EQ(cage.name, "cage");
   ASSERT_EQ(cage.clutter.size(), 1u);
   EXPECT_EQ(cage.clutter[0].kind, planning::ClutterKind::Cage);
   EXPECT_DOUBLE_EQ(cage.clutter[0].opening.lo, 0.10);
   EXPECT_DOUBLE_EQ(cage.clutter[0].opening.hi, 0.13);
-  const auto clutter = planning::loadFamily(test::sourceDir() / "planners" / "families" / "clutter.yaml", test::sourceDir());
+  const auto clutter = planning::loadFamily(test::sourceDir() / "planners" / "families" / "clutter.yaml", test::sourceDir(), test::loadRobot);
   ASSERT_EQ(clutter.approaches.size(), 2u);
   EXPECT_EQ(clutter.approaches[1].task, model::Task::HotStab);
   EXPECT_EQ(clutter.approaches[1].waypoint, "pre_manipulation");
@@ -44,7 +44,7 @@ TEST(FamilySpec, TheShippedFamiliesLoad) {
 
 TEST(FamilySpec, AFixedNumberIsARangeOfOneValue) {
   ASSERT_EQ(errorOf("fixed", "name: f\nproblems: [valve_pre_manipulation]\nclutter:\n  - {kind: bar, length: 0.2}\n"), "");
-  const auto f = planning::loadFamily(test::scratchDir("family_spec") / "fixed.yaml", test::sourceDir());
+  const auto f = planning::loadFamily(test::scratchDir("family_spec") / "fixed.yaml", test::sourceDir(), test::loadRobot);
   EXPECT_FALSE(f.clutter[0].length.varies());
   EXPECT_DOUBLE_EQ(f.clutter[0].length.lo, 0.2);
   EXPECT_FALSE(f.panelYaw.varies());

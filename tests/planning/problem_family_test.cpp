@@ -10,7 +10,7 @@ using namespace panelsim;
 namespace {
 
 planning::FamilySpec shipped(const std::string& name) {
-  return planning::loadFamily(test::sourceDir() / "planners" / "families" / (name + ".yaml"), test::sourceDir());
+  return planning::loadFamily(test::sourceDir() / "planners" / "families" / (name + ".yaml"), test::sourceDir(), test::loadRobot);
 }
 
 planning::FamilySample sample(const planning::FamilySpec& f, int n, std::uint64_t seed) {
@@ -65,7 +65,7 @@ TEST(ProblemFamily, AFamilyWhoseProblemsCannotBePosedIsAnError) {
   // A box over both devices: every draw's goals collide.
   const auto file = test::scratchDir("problem_family") / "buried.yaml";
   std::ofstream(file) << "name: buried\nproblems: [valve_pre_manipulation]\nclutter:\n  - {kind: box, x: 0, y: -0.17, width: 0.6, height: 0.3, depth: 0.5}\n";
-  const auto family = planning::loadFamily(file, test::sourceDir());
+  const auto family = planning::loadFamily(file, test::sourceDir(), test::loadRobot);
   try {
     sample(family, 1, 1);
     FAIL() << "no error";

@@ -18,6 +18,11 @@ inline std::shared_ptr<const model::RobotModel> loadShippedWorld(const std::stri
   return model::loadWorld(sourceDir() / "worlds" / name, sourceDir())->robot;
 }
 
+// The robot model of any world file (planning::loadFamily's loader).
+inline std::shared_ptr<const model::RobotModel> loadRobot(const std::filesystem::path& world) {
+  return model::loadWorld(world, sourceDir())->robot;
+}
+
 // The default tank world's collision model, built once for the test binary.
 inline const std::shared_ptr<const planning::CollisionModel>& tankModel() {
   static const auto model = std::make_shared<const planning::CollisionModel>(loadShippedWorld("tank.yaml"));
