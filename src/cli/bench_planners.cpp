@@ -60,7 +60,8 @@ planning::BenchmarkOptions benchmarkOptions(const BenchArgs& args) {
 
 // --family: the problems are sampled (their seed is the benchmark's), then benchmarked as usual.
 void runFamily(const BenchArgs& args) {
-  const auto family = planning::loadFamily(args.family, dataDir());
+  const auto family = planning::loadFamily(args.family, dataDir(),
+                                          [](const std::filesystem::path& world) { return model::loadWorld(world, dataDir())->robot; });
   const auto planners = planning::loadPlannerSet(args.planners.empty() ? defaultPlannerSet() : std::filesystem::path(args.planners));
   const auto options = benchmarkOptions(args);
   std::fprintf(stderr, "bench-planners: sampling %d problems of the family %s\n", args.problems, family.name.c_str());
@@ -80,9 +81,10 @@ void runFamily(const BenchArgs& args) {
 
 void run(const BenchArgs& args) {
   if (!args.family.empty()) return runFamily(args);
-  const auto world = model::loadWorld(worldPath(args.world), dataDir());
+  const auto world = model::loadWorld(worldPath(args.world), dataDir())->robot;  // the scene as drawn
   const auto hard = model::loadWorld(args.hardWorld.empty() ? dataDir() / "worlds" / "tank_obstacle.yaml" : std::filesystem::path(args.hardWorld),
-                                     dataDir());
+                                     dataDir())
+                        ->robot;
   const auto planners = planning::loadPlannerSet(args.planners.empty() ? defaultPlannerSet() : std::filesystem::path(args.planners));
   const auto problems = planning::approachBenchmarkProblems(std::make_shared<const planning::CollisionModel>(world),
                                                             std::make_shared<const planning::CollisionModel>(hard));
