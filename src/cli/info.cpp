@@ -17,15 +17,6 @@ namespace {
 
 constexpr double kDeg = 180.0 / M_PI;
 
-const char* jointTypeName(model::JointType t) {
-  switch (t) {
-    case model::JointType::Revolute: return "revolute";
-    case model::JointType::Continuous: return "continuous";
-    case model::JointType::Prismatic: return "prismatic";
-    default: return "fixed";
-  }
-}
-
 std::string xyz(const core::Vec3& v) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "(%+.3f, %+.3f, %+.3f)", v.x(), v.y(), v.z());
@@ -50,12 +41,12 @@ void printArm(const model::RobotModel& robot, const model::WorldSpec& spec) {
   std::printf("  %-16s %-10s %9s %9s %8s %8s %9s\n", "joint", "type", "lower", "upper", "effort", "vel", "torque lim");
   for (int i = 0; i < arm.dof(); ++i) {
     const model::Joint& j = arm.armJoint(i);
-    std::printf("  %-16s %-10s %9s %9s %6.0f N·m %4.1f r/s %6.1f N·m\n", j.name.c_str(), jointTypeName(j.type), angle(j.lower).c_str(),
+    std::printf("  %-16s %-10s %9s %9s %6.0f N·m %4.1f r/s %6.1f N·m\n", j.name.c_str(), model::jointTypeName(j.type), angle(j.lower).c_str(),
                 angle(j.upper).c_str(), j.maxEffort, j.maxVelocity, spec.arm.torqueLimit[i]);
   }
   if (arm.gripperJoint >= 0) {
     const model::Joint& j = arm.joints[arm.gripperJoint];
-    std::printf("  %-16s %-10s %9s %9s  (gripper; mimics follow it)\n", j.name.c_str(), jointTypeName(j.type), angle(j.lower).c_str(),
+    std::printf("  %-16s %-10s %9s %9s  (gripper; mimics follow it)\n", j.name.c_str(), model::jointTypeName(j.type), angle(j.lower).c_str(),
                 angle(j.upper).c_str());
   }
   std::printf("  %-16s %8s  %s\n", "link", "mass", "collision mesh");

@@ -115,6 +115,16 @@ void addGeometry(const urdf::GeometrySharedPtr& geometry, const urdf::Pose& orig
 
 }  // namespace
 
+const char* jointTypeName(JointType type) {
+  switch (type) {
+    case JointType::Revolute: return "revolute";
+    case JointType::Continuous: return "continuous";
+    case JointType::Prismatic: return "prismatic";
+    case JointType::Fixed: break;
+  }
+  return "fixed";
+}
+
 ArmModel loadArmModel(const std::filesystem::path& urdfPath, const std::string& baseName, const std::string& tipName,
                       MeshPolicy policy) {
   const std::string file = urdfPath.string();

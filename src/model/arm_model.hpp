@@ -18,6 +18,7 @@ using JointVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kM
 using Jacobian = Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::ColMajor, 6, kMaxDof>;
 
 enum class JointType { Fixed, Revolute, Continuous, Prismatic };
+const char* jointTypeName(JointType type);  // as URDF writes it: "revolute", ...
 
 struct Joint {
   std::string name;

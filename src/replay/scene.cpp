@@ -24,15 +24,6 @@ nlohmann::json meshJson(const model::TriangleMesh& mesh) {
   return {{"unit", kVertexUnit}, {"vertices", vertices}, {"triangles", triangles}};
 }
 
-const char* jointTypeName(model::JointType t) {
-  switch (t) {
-    case model::JointType::Revolute: return "revolute";
-    case model::JointType::Continuous: return "continuous";
-    case model::JointType::Prismatic: return "prismatic";
-    default: return "fixed";
-  }
-}
-
 // What drives a joint: arm joint value i, the jaw opening, or nothing (fixed); a mimic follows
 // what drives its source, times its multiplier plus its offset.
 nlohmann::json driveJson(const model::ArmModel& arm, int joint) {
@@ -56,7 +47,7 @@ nlohmann::json armJson(const model::ArmModel& arm) {
     if (link.parentJoint >= 0) {
       const model::Joint& j = arm.joints[link.parentJoint];
       l["parent"] = j.parentLink;
-      l["joint"] = {{"name", j.name}, {"type", jointTypeName(j.type)}, {"origin", poseJson(j.origin)},
+      l["joint"] = {{"name", j.name}, {"type", model::jointTypeName(j.type)}, {"origin", poseJson(j.origin)},
                     {"axis", {j.axis.x(), j.axis.y(), j.axis.z()}}, {"drive", driveJson(arm, link.parentJoint)}};
     }
     for (const model::LinkGeometry& g : link.visuals)
