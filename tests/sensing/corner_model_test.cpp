@@ -190,7 +190,9 @@ TEST(CornerModel, AgreesWithImageModeOnTheShippedMarkersAlongATrialInEveryShippe
         EXPECT_NEAR(cp, ip, std::max(0.4 * ip, 0.003)) << at << ", position quantile " << q;
       }
       const double ir = quantile(image.rotation, 0.5), cr = quantile(corners.rotation, 0.5);
-      if (gripper || turbidity <= 2.5) EXPECT_NEAR(cr, ir, std::max(0.5 * ir, 0.3 * M_PI / 180.0)) << at << ", median rotation";
+      if (gripper || turbidity <= 2.5) {
+        EXPECT_NEAR(cr, ir, std::max(0.5 * ir, 0.3 * M_PI / 180.0)) << at << ", median rotation";
+      }
       if (gripper || turbidity <= 1.0) {
         const double ir90 = quantile(image.rotation, 0.9), cr90 = quantile(corners.rotation, 0.9);
         EXPECT_NEAR(cr90, ir90, std::max(0.5 * ir90, 0.3 * M_PI / 180.0)) << at << ", p90 rotation";

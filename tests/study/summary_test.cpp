@@ -65,7 +65,9 @@ TEST(Summary, LevelsInNumericOrderAndSplitByTheController) {
   EXPECT_EQ(ranking[0]["task"], "valve");
   ASSERT_EQ(ranking[0]["factors"].size(), 2u);
   for (const auto& f : ranking[0]["factors"]) {
-    if (f["factor"] == "controller.visual_kinematic_controller") EXPECT_TRUE(f["effects"][0]["separated"].get<bool>());
+    if (f["factor"] == "controller.visual_kinematic_controller") {
+      EXPECT_TRUE(f["effects"][0]["separated"].get<bool>());
+    }
     for (const auto& e : f["effects"]) {
       EXPECT_LT(e["ci95"][0].get<double>(), 0.0);
       EXPECT_GT(e["ci95"][1].get<double>(), 0.0);
