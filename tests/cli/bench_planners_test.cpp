@@ -9,13 +9,6 @@ using namespace panelsim::test;
 
 namespace {
 
-std::string slurp(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 bool haveProgram(const std::string& name) { return std::system(("command -v " + name + " > /dev/null 2>&1").c_str()) == 0; }
 
 const char* kProblems[] = {"valve_pre_manipulation", "valve_manipulation", "hotstab_pre_manipulation", "hotstab_manipulation",
@@ -52,9 +45,9 @@ TEST(BenchPlanners, WritesLogsCsvTableAndPlotsThatOmplReads) {
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("fast_kpiece run 2/2"), std::string::npos) << "progress lines: " << r.output;
   for (const char* p : kProblems) EXPECT_TRUE(std::filesystem::exists(dir / "out" / (std::string(p) + ".log"))) << p;
-  const std::string csv = slurp(dir / "out" / "runs.csv");
+  const std::string csv = readFile(dir / "out" / "runs.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 5 * 2 * 2) << csv;
-  const std::string md = slurp(dir / "out" / "summary.md");
+  const std::string md = readFile(dir / "out" / "summary.md");
   for (const char* text : {"| planner | success % | crashed | time median (ms) | time p90 (ms) | length (rad) | clearance (m) | simplified length (rad) |",
                            "## tank_obstacle valve: initial → pre_manipulation", "| fast_kpiece |", "None of the 20 runs crashed."}) {
     EXPECT_NE(md.find(text), std::string::npos) << text << "\n" << md;
@@ -106,13 +99,13 @@ TEST(BenchPlanners, AFamilyIsSampledBenchmarkedAndItsLogsLoad) {
                                   " --runs 2 --time 0.5 --out " + (dir / "out").string());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("cage_001: valve_pre_manipulation, straight path"), std::string::npos) << r.output;
-  const std::string problems = slurp(dir / "out" / "problems.csv");
+  const std::string problems = readFile(dir / "out" / "problems.csv");
   EXPECT_EQ(problems.rfind("slug,name,draw,approach,blocks,straight_length_rad,straight_clearance_m,straight_blocked,opening_m,", 0), 0u) << problems;
   EXPECT_EQ(std::count(problems.begin(), problems.end(), '\n'), 3) << problems;
-  const std::string csv = slurp(dir / "out" / "runs.csv");
+  const std::string csv = readFile(dir / "out" / "runs.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 * 2 * 2) << csv;
   EXPECT_NE(csv.find("cage_001:valve_pre_manipulation,fast_kpiece,1,"), std::string::npos) << csv;
-  const std::string md = slurp(dir / "out" / "summary.md");
+  const std::string md = readFile(dir / "out" / "summary.md");
   for (const char* text : {"# Planner comparison over the family cage", "## All problems (2 problems)",
                            "| planner | success % | crashed | time median (ms) | time p90 (ms) | simplified / straight length |",
                            "| fast_kpiece |", "## Opening ", "None of the 8 runs crashed."}) {
@@ -122,7 +115,7 @@ TEST(BenchPlanners, AFamilyIsSampledBenchmarkedAndItsLogsLoad) {
   const RunResult again = runPanelsim("bench-planners --family " + family + " --problems 2 --planners " + set.string() +
                                       " --runs 1 --time 0.5 --out " + (dir / "again").string());
   ASSERT_EQ(again.status, 0) << again.output;
-  EXPECT_EQ(slurp(dir / "again" / "problems.csv"), problems);
+  EXPECT_EQ(readFile(dir / "again" / "problems.csv"), problems);
 
   if (!haveProgram("ompl_benchmark_statistics")) GTEST_SKIP() << "ompl_benchmark_statistics (Debian package ompl-demos) is not installed";
   ASSERT_TRUE(loadLogs(dir / "out", {"cage_000", "cage_001"}));

@@ -14,13 +14,6 @@ const std::string kHeader = "time,Slew,Shoulder,Elbow,JawRotate\n";
 // clear, the motion between them clips the bar by about 2 mm (found by tests/planning/motion_test.cpp).
 const std::string kClip = kHeader + "0,-0.041849,1.362758,1.247734,1.569385\n2,0.516534,1.356568,1.253526,1.572030\n";
 
-std::string slurp(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 int count(const std::string& text, const std::string& what) {
   int n = 0;
   for (auto pos = text.find(what); pos != std::string::npos; pos = text.find(what, pos + 1)) ++n;
@@ -36,7 +29,7 @@ TEST(Check, TheDefaultWorldIsClear) {
   EXPECT_EQ(count(r.output, "PASS "), 4) << r.output;
   for (const char* item : {"rest posture (valve)", "rest posture (hotstab)", "planned approach (valve)", "planned approach (hotstab)"})
     EXPECT_NE(r.output.find(item), std::string::npos) << item;
-  const std::string xml = slurp(dir / "report.xml");
+  const std::string xml = readFile(dir / "report.xml");
   EXPECT_NE(xml.find("<testsuites name=\"panelsim check\" tests=\"4\" failures=\"0\""), std::string::npos) << xml;
   EXPECT_EQ(count(xml, "<testcase "), 4);
   EXPECT_EQ(count(xml, "<failure"), 0);
@@ -51,7 +44,7 @@ TEST(Check, AClipBetweenTwoSamplesFailsTheCheck) {
   EXPECT_NE(r.output.find("–valve, penetration "), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("(between samples)"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("check: 5 items, 1 with a collision"), std::string::npos) << r.output;
-  const std::string xml = slurp(dir / "report.xml");
+  const std::string xml = readFile(dir / "report.xml");
   EXPECT_NE(xml.find("tests=\"5\" failures=\"1\""), std::string::npos) << xml;
   EXPECT_EQ(count(xml, "<testcase "), 5);
   EXPECT_EQ(count(xml, "<failure message=\"collision at t = "), 1) << xml;

@@ -14,13 +14,6 @@ namespace {
 
 int lines(const std::string& text) { return static_cast<int>(std::count(text.begin(), text.end(), '\n')); }
 
-std::string readAll(const std::filesystem::path& f) {
-  std::ifstream in(f);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // A valve run in a folder of the test's own (CTest runs the cases at once).
 std::filesystem::path valveRun(const std::string& name) {
   const auto d = scratchDir("replay_valve_" + name);
@@ -35,7 +28,7 @@ std::filesystem::path valveRun(const std::string& name) {
 TEST(Replay, RunWritesThePageAndReplayRemakesIt) {
   const auto dir = valveRun("remade");
   ASSERT_TRUE(std::filesystem::exists(dir / "replay.html"));
-  const std::string page = readAll(dir / "replay.html");
+  const std::string page = readFile(dir / "replay.html");
   // Self-contained: three.js inlined, nothing fetched.
   EXPECT_NE(page.find("REVISION"), std::string::npos);
   EXPECT_EQ(page.find("<script src"), std::string::npos);
@@ -46,7 +39,7 @@ TEST(Replay, RunWritesThePageAndReplayRemakesIt) {
   EXPECT_NE(r.output.find("replay.html"), std::string::npos) << r.output;
   // The same page, from the folder rather than from memory (numbers pass through the CSV's digits,
   // so the size may differ by a few bytes of rounding).
-  const std::string again = readAll(dir / "replay.html");
+  const std::string again = readFile(dir / "replay.html");
   EXPECT_NEAR(static_cast<double>(again.size()), static_cast<double>(page.size()), 0.001 * static_cast<double>(page.size()));
 }
 
@@ -81,7 +74,7 @@ TEST(Replay, AFolderWithoutOrWithABrokenRecordIsALocatedError) {
   }
   {
     const auto d = copy("bad_value");
-    std::string text = readAll(d / "timeseries.csv");
+    std::string text = readFile(d / "timeseries.csv");
     const std::size_t row = text.find('\n') + 1;  // the first data row's time
     text.replace(row, text.find(',', row) - row, "soon");
     std::ofstream(d / "timeseries.csv") << text;

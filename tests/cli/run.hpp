@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 namespace panelsim::test {
@@ -33,6 +34,14 @@ inline std::filesystem::path scratchDir(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() / ("panelsim_" + name);
   std::filesystem::create_directories(dir);
   return dir;
+}
+
+// A file's whole text ("" when it cannot be read).
+inline std::string readFile(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 inline std::filesystem::path writeFile(const std::filesystem::path& path, const std::string& text) {

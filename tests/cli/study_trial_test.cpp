@@ -14,13 +14,6 @@ using namespace panelsim::test;
 
 namespace {
 
-std::string readAll(const std::filesystem::path& f) {
-  std::ifstream in(f);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::vector<std::string> csvFields(const std::string& line) {
   std::vector<std::string> fields(1);
   bool quoted = false;
@@ -92,9 +85,9 @@ TEST(StudyTrial, AChangedStudyAnUnknownTrialOrADifferentRowIsRefused) {
     // The study file changed since: its hash no longer matches study.json's.
     const auto d = copyOf("changed");
     const auto file = d / "study.yaml";
-    writeFile(file, readAll(base / "study.yaml") + "# edited\n");
+    writeFile(file, readFile(base / "study.yaml") + "# edited\n");
     // study.json names the original file; point it at the edited copy.
-    std::string meta = readAll(d / "study.json");
+    std::string meta = readFile(d / "study.json");
     const std::string original = (base / "study.yaml").string();
     meta.replace(meta.find(original), original.size(), file.string());
     writeFile(d / "study.json", meta);
@@ -103,7 +96,7 @@ TEST(StudyTrial, AChangedStudyAnUnknownTrialOrADifferentRowIsRefused) {
   {
     // A row this build does not give: its first differing field is named.
     const auto d = copyOf("tampered");
-    std::string csv = readAll(d / "trials.csv");
+    std::string csv = readFile(d / "trials.csv");
     const std::size_t row = csv.find("\n0,") + 1;
     const std::size_t success = csv.find(",ok,", row);
     ASSERT_NE(success, std::string::npos) << csv;
@@ -126,7 +119,7 @@ TEST(StudyTrial, AChangedStudyAnUnknownTrialOrADifferentRowIsRefused) {
 
 TEST(StudyTrial, TheSummaryNamesEachFailuresReplayAndReportWritesThem) {
   const auto out = study("report") / "out";
-  const std::string summary = readAll(out / "summary.md");
+  const std::string summary = readFile(out / "summary.md");
   const std::string command = "build/panelsim run --from " + out.string() + " --trial 1 --out " + (out / "replays" / "trial-1").string();
   EXPECT_NE(summary.find(command), std::string::npos) << summary;
   std::filesystem::remove_all(out / "replays");
