@@ -61,8 +61,13 @@ class Mesh:
         m = m or translation(0, 0, 0)
         (x0, y0, z0), (x1, y1, z1) = lo, hi
         v = [(x0, y0, z0), (x1, y0, z0), (x1, y1, z0), (x0, y1, z0), (x0, y0, z1), (x1, y0, z1), (x1, y1, z1), (x0, y1, z1)]
+        return self.hexahedron(v, m)
+
+    def hexahedron(self, v, m=None):
+        """A convex solid of 8 vertices ordered as box's: a bottom quad counter-clockwise seen from
+        above its top, then the top quad above it."""
         f = [(0, 2, 1), (0, 3, 2), (4, 5, 6), (4, 6, 7), (0, 1, 5), (0, 5, 4), (1, 2, 6), (1, 6, 5), (2, 3, 7), (2, 7, 6), (3, 0, 4), (3, 4, 7)]
-        return self.add(v, f, m)
+        return self.add(v, f, m or translation(0, 0, 0))
 
     def cylinder(self, radius, z0, z1, m=None, segments=24):
         """A closed cylinder along z of the frame m, from z0 to z1."""
@@ -259,9 +264,29 @@ def hotstab_connector():
     m.cylinder(0.015, 0.10, 0.22)
     return m
 
-def hotstab_socket():
-    # The receptacle: a housing with a bore (Ø 34 mm for the Ø 30 mm probe) from the face at 10 cm.
-    return Mesh().tube(0.017, 0.045, 0.10, 0.26, segments=32)
+def hotstab_socket(sectors=16, slit=1e-4):
+    # The receptacle: a housing Ø 90 mm from the face at 10 cm to 26 cm around a bore (Ø 34 mm for
+    # the Ø 30 mm probe) whose floor, at 22 cm, the seated probe's tip rests on; entered through a
+    # bell mouth: a 30° lead-in cone from Ø 80 mm at the face down to the bore, so that a probe up
+    # to 25 mm off the axis lands on the cone (the collar, Ø 50 mm, passes it). Written as
+    # convex pieces, a sector of the cone and one of the bore wall at each of `sectors` angles, kept
+    # apart by a slit (0.1 mm) so that no two share an edge: the physics collides with each
+    # piece's hull, and a closed tube would be one piece whose hull is a solid cylinder. Each inner
+    # face is a flat at the bore's (or the cone's) radius.
+    face, floor, end, r_out, r_bore, r_mouth = 0.10, 0.22, 0.26, 0.045, 0.017, 0.040
+    throat = face + (r_mouth - r_bore) / math.tan(math.radians(30.0))
+    half = PI / sectors
+    m = Mesh()
+    for k in range(sectors):
+        a0 = 2 * PI * k / sectors + slit / r_out
+        a1 = 2 * PI * (k + 1) / sectors - slit / r_out
+        def ring(r_in, z):  # inner flat at r_in, then the outer wall, counter-clockwise seen from +z
+            r_v = r_in / math.cos(half)
+            return [(r_v * math.cos(a0), r_v * math.sin(a0), z), (r_out * math.cos(a0), r_out * math.sin(a0), z),
+                    (r_out * math.cos(a1), r_out * math.sin(a1), z), (r_v * math.cos(a1), r_v * math.sin(a1), z)]
+        m.hexahedron(ring(r_mouth, face) + ring(r_bore, throat))              # the lead-in cone
+        m.hexahedron(ring(r_bore, throat + slit) + ring(r_bore, end))         # the bore wall
+    return m.cylinder(r_bore, floor, end)                                      # the floor
 
 def protective_bar():
     # A guard rail for worlds/tank_obstacle.yaml: a bar 40 cm long (Ø 30 mm) along x, on two

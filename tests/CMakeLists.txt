@@ -57,6 +57,16 @@ foreach(run "both|--task both"
   set_tests_properties(replay_run_${name} PROPERTIES FIXTURES_SETUP replay_runs)
 endforeach()
 
+# The two collision worlds side by side: the physics' (Bullet, with the referee that reads it) and
+# the planner's (FCL), which no layer links together. Each layer's rules hold inside its own code.
+file(GLOB cross_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cross/*_test.cpp)
+add_executable(test_cross ${cross_sources})
+target_link_libraries(test_cross PRIVATE panelsim_sim panelsim_planning GTest::gtest GTest::gtest_main)
+target_include_directories(test_cross PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(test_cross PRIVATE PANELSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+panelsim_warnings(test_cross)
+gtest_discover_tests(test_cross DISCOVERY_TIMEOUT 60)
+
 # The CLI is tested on the built binary.
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
 add_executable(test_cli ${cli_sources})

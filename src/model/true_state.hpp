@@ -29,9 +29,12 @@ struct TrueState {
   double connectorDepth = 0.0;                       // m inserted; insertionLength when seated
   bool connectorSeated = true;
   GraspTarget grasp = GraspTarget::None;
-  bool armPanelContact = false;                      // an arm link on the panel or socket, or a link other than the gripper's on a device
-  std::string contactDescription;                    // e.g. "part3–panel", when armPanelContact
-  core::Vec3 contactPoint = core::Vec3::Zero();      // where they touch (world), when armPanelContact
+  // An arm link on the panel, the socket, the hull or another arm link, or a link other than the
+  // gripper's on a device; contactDescription names the pair as the planner does ("part3–panel",
+  // "part4_jaw1–part2", "part2–vehicle").
+  bool armContact = false;
+  std::string contactDescription;
+  core::Vec3 contactPoint = core::Vec3::Zero();      // where they touch (world), when armContact
   std::string fault;                                 // numerical failure (a NaN, divergence); empty when sound
 };
 

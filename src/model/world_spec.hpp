@@ -80,20 +80,26 @@ struct DockSpec {
   double angularDamping = 300.0;     // N·m·s/rad
 };
 
-// Girona 500 (UWSim vehicle dynamics config, ../shared/FACTS.md).
+// Girona 500 (UWSim vehicle dynamics config g500 dynamics, ../shared/FACTS.md), in Fossen's form
+// on the velocity relative to the water (src/physics/hydrodynamics.hpp), vehicle frame a.
 struct VehicleSpec {
   BaseMode mode = BaseMode::Fixed;
   core::Pose wMa = core::Pose::Identity();  // rest pose (where the dock holds it)
   MeshRef mesh;
-  double mass = 98.0;
-  core::Vec3 com{0.0, 0.0, 0.05};
-  core::Vec3 inertia{8.0, 8.0, 8.0};         // kg·m², diagonal
-  double addedMass = 49.0;                    // kg, per linear axis
-  double linearDampingRotational = 130.0;     // N·m·s/rad
-  double quadraticDampingLinear = 148.0;      // N·s²/m²
-  double quadraticDampingRotational = 180.0;  // N·m·s²/rad²
-  double dragCoefficient = 0.9;
-  core::Vec3 projectedArea{1.0, 1.5, 1.5};    // m², facing x, y, z of the vehicle (1.5 × 1.0 × 1.0 m)
+  double mass = 98.0;                         // UWSim
+  core::Vec3 com{0.0, 0.0, 0.05};             // UWSim's gravity_center
+  core::Vec3 inertia{8.0, 8.0, 8.0};          // kg·m², diagonal (UWSim)
+  double addedMass = 49.0;                    // kg, per linear axis (UWSim's Ma; none on rotations)
+  double linearDampingLinear = 0.0;           // N·s/m (UWSim: 0)
+  double linearDampingRotational = 130.0;     // N·m·s/rad (UWSim)
+  double quadraticDampingLinear = 148.0;      // N·s²/m² (UWSim)
+  double quadraticDampingRotational = 180.0;  // N·m·s²/rad² (UWSim)
+  // Neutrally buoyant (UWSim: a 0.286 m sphere of water, 98 kg), the centre of buoyancy
+  // 0.05 m above the centre of mass (UWSim's dzv), so tilting it meets m·g·0.05 N·m/rad.
+  core::Vec3 buoyancyCentre{0.0, 0.0, 0.10};
+  // Where the damping acts: the vehicle origin, where UWSim applies it (assumption: the Girona
+  // 500's three hulls are symmetric about it); 5 cm below the centre of mass.
+  core::Vec3 pressureCentre{0.0, 0.0, 0.0};
   DockSpec dock;
 };
 
@@ -409,6 +415,12 @@ struct RefereeSpec {
   double jointLimitTolerance = 0.01;  // rad past a limit before it counts as exceeded
 };
 
+// How the hot-stab's socket takes the connector back: `contact`, its probe guided into the bore by
+// Bullet contacts with the bell mouth and the bore wall (the latch's last centimetre a joint);
+// `capture`, a rule: a probe within capture_radius and capture_angle of the axis at the mouth is
+// put on a prismatic joint along it.
+enum class SocketModel { Contact, Capture };
+
 // Parameters of the physics engine and of the physical models that the sections above do not
 // name (src/physics uses them; worlds/README.md documents them).
 struct PhysicsSpec {
@@ -416,10 +428,16 @@ struct PhysicsSpec {
   double collisionMargin = 0.001; // m; Bullet's default 4 cm would swallow a 14 mm handle
   double contactFriction = 0.6;   // Coulomb coefficient of every contact (metal on metal, wet)
   double gravity = 9.81;          // m/s²
-  // Fraction of each arm link's weight that its buoyancy cancels (the ARM5E is nearly neutral in
-  // water); the rest pulls down at the link's centre of mass. The vehicle is trimmed neutral.
+  // Arm links and devices in the water (src/physics/hydrodynamics.hpp): quadratic damping ½ρC_dA_i
+  // from the box around their shapes (C_d about a cube's, 1.05 in Hoerner's tables) and,
+  // isotropically, the added mass C_a·ρ·V of their collision meshes' volume V: C_a = 1 across a
+  // cylinder and ~0 along it, averaged over three axes. A device displaces its mesh's volume (solid
+  // metal). An arm link's buoyancy cancels arm_buoyancy of its weight, at its meshes' centroid: the
+  // ARM5E is nearly neutral in water (an assumption: its housings enclose more than the simplified
+  // collision meshes, whose 9.5 litres would leave the arm 17.6 kg heavy in water).
   double armBuoyancy = 0.9;
-  double linkDragCoefficient = 1.0;  // current drag on arm links and devices (bounding-box areas)
+  double linkDragCoefficient = 1.0;
+  double addedMassCoefficient = 2.0 / 3.0;
   double gripperGain = 10.0;         // 1/s: jaw velocity = gain × (target − opening), capped
   double graspMinTorque = 0.3;       // N·m the jaw motor must press closed with to hold an object
   double graspMaxForce = 1000.0;     // N: beyond this a held object slides in the jaws
@@ -430,9 +448,10 @@ struct PhysicsSpec {
   double graspAngularStiffness = 200.0; // N·m/rad
   double graspAngularDamping = 2.0;     // N·m·s/rad
   double graspMaxTorque = 6.0;          // N·m: more than the held connector's weight about the grip
-  // How far off the socket axis a free connector's probe may arrive and still enter: the
-  // receptacle's entry funnel.
-  double captureRadius = 0.025;                // m: a bell mouth 50 mm across in the 90 mm housing
+  SocketModel socket = SocketModel::Capture;  // contact: see worlds/README.md
+  // The capture rule: how far off the socket axis a free connector's probe may arrive and still
+  // enter, as the bell mouth lets it.
+  double captureRadius = 0.025;                // m: the Ø 80 mm mouth less the Ø 30 mm probe, halved
   double captureAngle = 0.17453292519943295;   // rad (10°)
 };
 

@@ -30,7 +30,9 @@ core::Vec3 Current::step(double dt) {
     heading_.step(dt, rng_);
     elevation_.step(dt, rng_);
   }
+  const core::Vec3 previous = velocity_;
   velocity_ = evaluate();
+  acceleration_ += dt / (kAccelerationTimeConstant + dt) * ((velocity_ - previous) / dt - acceleration_);
   return velocity_;
 }
 

@@ -37,6 +37,11 @@ class Current {
   // Advances the current by dt (s) and returns the water velocity at the new time (m/s, world).
   core::Vec3 step(double dt);
   core::Vec3 velocity() const { return velocity_; }
+  // The water's acceleration (m/s², world): the change of velocity over each step, low-passed with
+  // the time constant kAccelerationTimeConstant (a Gauss–Markov process has no derivative: its
+  // increments per step are white noise; UUV Simulator filters its relative acceleration alike).
+  core::Vec3 acceleration() const { return acceleration_; }
+  static constexpr double kAccelerationTimeConstant = 0.05;  // s
   double time() const { return time_; }
 
  private:
@@ -47,6 +52,7 @@ class Current {
   GaussMarkov speed_, heading_, elevation_;
   double time_ = 0.0;
   core::Vec3 velocity_ = core::Vec3::Zero();
+  core::Vec3 acceleration_ = core::Vec3::Zero();
 };
 
 }  // namespace panelsim::physics

@@ -1,9 +1,10 @@
 #include "physics/hotstab.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "physics/bullet_convert.hpp"
-#include "physics/vehicle_arm.hpp"
+#include "physics/collision_filter.hpp"
 
 namespace panelsim::physics {
 
@@ -11,71 +12,109 @@ namespace {
 constexpr int kAxis = 2;                 // the 6-DOF constraint's translation along z
 constexpr double kSeatTolerance = 2e-3;  // m: within this of the stop it counts as seated (home)
 constexpr double kMouthWindow = 0.01;    // m before the mouth where the probe can be captured
+constexpr double kLatchSlack = 2e-3;  // m beyond the latch before it lets go (contact)
+// A free probe whose axis is this close to the socket's is in the mouth (Ø 80 mm mouth, Ø 30 mm
+// probe): its depth counts from the face.
+constexpr double kMouthReach = 0.025;  // m
 }  // namespace
 
 HotStab::HotStab(const model::HotStabSpec& spec, const core::Pose& wMp, const model::TriangleMesh& connectorMesh,
-                 const model::TriangleMesh& socketMesh, const model::PhysicsSpec& physics, btDiscreteDynamicsWorld& dynamics,
-                 ShapeStore& shapes)
-    : spec_(spec), physics_(physics), dynamics_(dynamics), device_(connectorMesh, spec.mass, wMp * spec.pMo, physics, shapes),
+                 const model::TriangleMesh& socketMesh, const model::PhysicsSpec& physics, double waterDensity,
+                 btDiscreteDynamicsWorld& dynamics, ShapeStore& shapes)
+    : spec_(spec),
+      physics_(physics),
+      dynamics_(dynamics),
+      device_(connectorMesh, spec.mass, wMp * spec.pMo, physics, waterDensity, shapes, 0.0, kSocketMargin),
       wMs_(wMp * spec.pMo) {
   auto compound = std::make_unique<btCompoundShape>();
-  addMeshShapes(socketMesh, core::Pose::Identity(), physics.collisionMargin, *compound, shapes);
+  addMeshShapes(socketMesh, core::Pose::Identity(), kSocketMargin, *compound, shapes);
   socket_.setCollisionShape(shapes.add(std::move(compound)));
   socket_.setWorldTransform(toBt(wMs_));
   socket_.setFriction(std::sqrt(physics.contactFriction));
-  dynamics_.addCollisionObject(&socket_, kSocketGroup, kArmGroup | kConnectorGroup);
-  dynamics_.addRigidBody(&device_.body(), kConnectorGroup, kArmGroup | kPanelGroup | kValveGroup | kSocketGroup);
-  engage();
+  dynamics_.addCollisionObject(&socket_, collisionGroup(BodyKind::Socket), collisionMask(BodyKind::Socket));
+  dynamics_.addRigidBody(&device_.body(), collisionGroup(BodyKind::Connector), collisionMask(BodyKind::Connector));
+  engage(false);
 }
 
 HotStab::~HotStab() {
-  if (joint_) dynamics_.removeConstraint(joint_.get());
+  release();
   dynamics_.removeRigidBody(&device_.body());
   dynamics_.removeCollisionObject(&socket_);
 }
 
-void HotStab::engage() {
+void HotStab::engage(bool sealOnly) {
+  release();
+  sealOnly_ = sealOnly;
+  // Its linear axes are the socket's (frame A).
   joint_ = std::make_unique<btGeneric6DofSpring2Constraint>(btTypedConstraint::getFixedBody(), device_.body(), toBt(wMs_),
                                                             toBt(device_.cMo()));
-  // Free along the axis from beyond the mouth to the seat; everything else locked (keyed probe).
-  joint_->setLinearLowerLimit(btVector3(0, 0, -spec_.insertionLength - 0.05));
-  joint_->setLinearUpperLimit(btVector3(0, 0, 0));
-  joint_->setAngularLowerLimit(btVector3(0, 0, 0));
-  joint_->setAngularUpperLimit(btVector3(0, 0, 0));
+  if (sealOnly) {
+    // Nothing held (a lower limit above the upper frees an axis): the contacts guide it.
+    joint_->setLinearLowerLimit(btVector3(1, 1, 1));
+    joint_->setLinearUpperLimit(btVector3(-1, -1, -1));
+    joint_->setAngularLowerLimit(btVector3(1, 1, 1));
+    joint_->setAngularUpperLimit(btVector3(-1, -1, -1));
+  } else {
+    // Free along the axis from beyond where it lets go to the seat; everything else locked (keyed probe).
+    const double lowest = physics_.socket == model::SocketModel::Contact ? -spec_.detentTravel - 10 * kLatchSlack : -spec_.insertionLength - 0.05;
+    joint_->setLinearLowerLimit(btVector3(0, 0, lowest));
+    joint_->setLinearUpperLimit(btVector3(0, 0, 0));
+    joint_->setAngularLowerLimit(btVector3(0, 0, 0));
+    joint_->setAngularUpperLimit(btVector3(0, 0, 0));
+  }
   joint_->enableMotor(kAxis, true);
   joint_->setTargetVelocity(kAxis, 0.0);
   dynamics_.addConstraint(joint_.get(), true);
 }
 
+void HotStab::release() {
+  if (!joint_) return;
+  dynamics_.removeConstraint(joint_.get());
+  joint_.reset();
+  sealOnly_ = false;
+}
+
 double HotStab::position() const { return (wMs_.inverse() * wMh()).translation().z(); }
 
-double HotStab::depth() const { return engaged() ? std::max(0.0, spec_.insertionLength + position()) : 0.0; }
+double HotStab::depth() const {
+  const double s = position();
+  if (joint_) return std::max(0.0, spec_.insertionLength + s);
+  const double lateral = (wMs_.inverse() * wMh()).translation().head<2>().norm();
+  return lateral < kMouthReach ? std::max(0.0, spec_.insertionLength + s) : 0.0;
+}
 
 bool HotStab::seated() const { return engaged() && position() > -kSeatTolerance; }
 
-void HotStab::beforeStep(const core::Vec3& water, double waterDensity, const core::Vec3& externalForce) {
+void HotStab::beforeStep(const Flow& flow, const core::Vec3& externalForce) {
   if (joint_) {
-    const bool inDetent = position() > -spec_.detentTravel;
+    const bool inDetent = !sealOnly_ && position() > -spec_.detentTravel;
     joint_->setMaxMotorForce(kAxis, spec_.insertionFriction + (inDetent ? spec_.detentForce : 0.0));
   }
-  device_.applyLoads(water, waterDensity, physics_, externalForce, core::Vec3::Zero());
+  device_.applyLoads(flow, physics_.gravity, externalForce, core::Vec3::Zero());
 }
 
 void HotStab::afterStep() {
+  const core::Vec3 axis = wMs_.linear().col(2);
   const double s = position();
-  if (joint_) {
-    if (s < -spec_.insertionLength - 0.002) {  // the probe tip has left the mouth
-      dynamics_.removeConstraint(joint_.get());
-      joint_.reset();
-    }
-    return;
-  }
   const core::Pose sMh = wMs_.inverse() * wMh();
   const double lateral = sMh.translation().head<2>().norm();
   const double tilt = std::acos(std::clamp(sMh.linear()(2, 2), -1.0, 1.0));
-  const double inward = toEigen(device_.body().getLinearVelocity()).dot(wMs_.linear().col(2));
+  const bool pastFace = s > -spec_.insertionLength && lateral < kMouthReach;
+  if (physics_.socket == model::SocketModel::Contact) {
+    if (engaged() && s < -spec_.detentTravel - kLatchSlack) engage(true);  // out of the latch, into the seal
+    // Into the latch: a probe that got this deep is in the bore, as aligned as its clearance lets it.
+    if (sealOnly_ && s > -spec_.detentTravel) engage(false);
+    if (sealOnly_ && !pastFace) release();  // out of the socket
+    if (!joint_ && pastFace) engage(true);  // into the seal
+    return;
+  }
+  if (joint_) {
+    if (s < -spec_.insertionLength - 0.002) release();  // the probe tip has left the mouth
+    return;
+  }
+  const double inward = toEigen(device_.body().getLinearVelocity()).dot(axis);
   const bool atMouth = s > -spec_.insertionLength - kMouthWindow && s < -spec_.insertionLength + 0.005;
-  if (atMouth && inward > 0.0 && lateral < physics_.captureRadius && tilt < physics_.captureAngle) engage();
+  if (atMouth && inward > 0.0 && lateral < physics_.captureRadius && tilt < physics_.captureAngle) engage(false);
 }
 
 }  // namespace panelsim::physics

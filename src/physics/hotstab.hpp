@@ -1,20 +1,30 @@
 #pragma once
-// The hot-stab connector and its socket.
+// The hot-stab connector and its socket (receptacle), by physics.socket:
 //
-// In the socket the connector runs on a prismatic joint along the socket axis (the object z
-// axis): position s = 0 seated (the collar on the socket face, an end stop), s < 0 pulled out,
-// inserted depth = insertion_length + s. Along the joint a velocity motor bounded by the
-// friction force holds it still (implicit Coulomb friction, like the valve's): the insertion
-// friction everywhere, plus the detent force over the last detent_travel before the seat. So a
-// seated connector stays in under gravity and current, comes out only when pulled along the axis
-// harder than detent + friction, and seats only when pushed past the detent.
+// `contact`: the socket is its mesh, convex pieces of a bell mouth (a 30° lead-in cone
+// from Ø 80 mm) and a Ø 34 mm bore for the Ø 30 mm probe, and a free connector enters it by Bullet
+// contacts with friction: a probe that lands on the cone slides in or, pushed too far off the axis
+// or tilted, wedges and jams as the geometry and the friction say. The socket and the connector
+// collide with a margin of kSocketMargin (the bore's 2 mm clearance a side would vanish under the
+// world's 1 mm margin on both). With its tip past the socket face the probe is in the seal: a
+// joint that constrains nothing but the motion along the axis, which its friction motor resists
+// with insertion_friction (the contacts do the guiding). The last detent_travel before the seat is
+// the latch: a probe that reaches it, 7 cm into the bore and so within its play of the axis
+// (1.6 mm and 2.6°), is taken onto the axis by the full joint below, with the detent.
 //
-// When the probe leaves the bore (depth < 0) the joint is removed and the connector is a free
-// body (held by the jaws, or falling). It re-enters when its probe tip is at the mouth, moving
-// inward, within capture_radius of the axis and capture_angle of its direction (the chamfered
-// mouth); the joint then pulls it onto the axis. While it runs in the socket its contacts with
-// the socket and the panel are off (the joint stands for the bore); when free they are on, so a
-// misaligned probe stops against the socket face.
+// `capture` (default): a rule for the mouth. A free connector whose probe tip reaches the mouth moving
+// inward, within capture_radius of the axis and capture_angle of its direction, is put on the
+// joint, which pulls it onto the axis and guides it the whole way in.
+//
+// The joint: prismatic along the socket axis (the object z axis), position s = 0 seated (the
+// collar on the socket face, an end stop), s < 0 pulled out, inserted depth = insertion_length + s.
+// Along it a velocity motor bounded by the friction force holds it still (implicit Coulomb
+// friction, like the valve's): insertion_friction everywhere, plus detent_force over the last
+// detent_travel. So a seated connector stays in under gravity and current, comes out only when
+// pulled along the axis harder than detent + friction, and seats only when pushed past the detent.
+// While on the joint its contacts with the socket are off (the joint stands for the bore), and
+// while in the socket those with the panel (the bore goes on through the board). It leaves the joint at the mouth (capture) or at the latch's end (contact); out of the
+// bore the connector is a free body, held by the jaws or falling.
 #include <memory>
 
 #include <BulletCollision/CollisionDispatch/btCollisionObject.h>
@@ -27,22 +37,25 @@ namespace panelsim::physics {
 
 class HotStab {
  public:
+  static constexpr double kSocketMargin = 2e-4;  // m
+
   HotStab(const model::HotStabSpec& spec, const core::Pose& wMp, const model::TriangleMesh& connectorMesh,
-          const model::TriangleMesh& socketMesh, const model::PhysicsSpec& physics, btDiscreteDynamicsWorld& dynamics,
-          ShapeStore& shapes);
+          const model::TriangleMesh& socketMesh, const model::PhysicsSpec& physics, double waterDensity,
+          btDiscreteDynamicsWorld& dynamics, ShapeStore& shapes);
   ~HotStab();
   HotStab(const HotStab&) = delete;
   HotStab& operator=(const HotStab&) = delete;
 
-  // Before each step: the friction bound, net weight, drag and an external force (world, at the
+  // Before each step: the friction bound, the water's loads and an external force (world, at the
   // connector's object origin; for tests).
-  void beforeStep(const core::Vec3& water, double waterDensity, const core::Vec3& externalForce);
-  // After each step: leaves or enters the socket.
+  void beforeStep(const Flow& flow, const core::Vec3& externalForce);
+  // After each step: leaves or takes the joint.
   void afterStep();
 
-  bool engaged() const { return joint_ != nullptr; }  // on its joint in the socket
+  bool engaged() const { return joint_ != nullptr && !sealOnly_; }  // on its joint, which stands for the bore
+  bool inSocket() const { return joint_ != nullptr; }                // on it or in the seal
   double position() const;  // s: 0 seated, negative out (m), along the socket axis
-  double depth() const;     // m of probe in the bore (0 when out)
+  double depth() const;     // m of probe past the socket face, in the mouth (0 when out)
   bool seated() const;
   core::Pose wMh() const { return device_.wMo(); }
   const core::Pose& wMs() const { return wMs_; }  // the seated object frame (the socket)
@@ -50,7 +63,8 @@ class HotStab {
   btCollisionObject& socket() { return socket_; }
 
  private:
-  void engage();
+  void engage(bool sealOnly);
+  void release();
 
   model::HotStabSpec spec_;
   const model::PhysicsSpec& physics_;
@@ -59,6 +73,7 @@ class HotStab {
   core::Pose wMs_;
   btCollisionObject socket_;
   std::unique_ptr<btGeneric6DofSpring2Constraint> joint_;
+  bool sealOnly_ = false;  // contact: the joint is the seal's friction alone
 };
 
 }  // namespace panelsim::physics

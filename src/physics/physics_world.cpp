@@ -9,6 +9,7 @@
 
 #include "core/error.hpp"
 #include "physics/bullet_convert.hpp"
+#include "physics/collision_filter.hpp"
 #include "physics/current.hpp"
 #include "physics/grasp.hpp"
 #include "physics/hotstab.hpp"
@@ -20,18 +21,18 @@ namespace panelsim::physics {
 
 namespace {
 
-// What each collision object is, in its user index (the connector's user pointer is its HotStab).
-enum Tag : int { kTagVehicle = 1, kTagArm, kTagJaw, kTagPanel, kTagValve, kTagConnector, kTagSocket };
-
-// Drops the connector's contacts with the socket and the panel while it runs on its joint in the
-// socket (the joint stands for the bore); every other pair goes to Bullet's own near phase.
+// Drops the connector's contacts with the socket while its joint stands for the bore, and with the
+// panel while its probe is in the socket (the bore goes on through the board); every other pair
+// goes to Bullet's own near phase.
 void nearCallback(btBroadphasePair& pair, btCollisionDispatcher& dispatcher, const btDispatcherInfo& info) {
-  const auto* a = static_cast<const btCollisionObject*>(pair.m_pProxy0->m_clientObject);
-  const auto* b = static_cast<const btCollisionObject*>(pair.m_pProxy1->m_clientObject);
-  const btCollisionObject* connector = a->getUserIndex() == kTagConnector ? a : b->getUserIndex() == kTagConnector ? b : nullptr;
+  const btBroadphaseProxy* connector = pair.m_pProxy0->m_collisionFilterGroup == collisionGroup(BodyKind::Connector) ? pair.m_pProxy0
+                                       : pair.m_pProxy1->m_collisionFilterGroup == collisionGroup(BodyKind::Connector) ? pair.m_pProxy1
+                                                                                                                       : nullptr;
   if (connector) {
-    const int other = (connector == a ? b : a)->getUserIndex();
-    if ((other == kTagSocket || other == kTagPanel) && static_cast<const HotStab*>(connector->getUserPointer())->engaged()) {
+    const int other = (connector == pair.m_pProxy0 ? pair.m_pProxy1 : pair.m_pProxy0)->m_collisionFilterGroup;
+    const auto* object = static_cast<const btCollisionObject*>(connector->m_clientObject);
+    const auto* hotstab = static_cast<const HotStab*>(object->getUserPointer());
+    if ((other == collisionGroup(BodyKind::Socket) && hotstab->engaged()) || (other == collisionGroup(BodyKind::Panel) && hotstab->inSocket())) {
       if (pair.m_algorithm) {
         btManifoldArray manifolds;
         pair.m_algorithm->getAllContactManifolds(manifolds);
@@ -51,64 +52,53 @@ struct PhysicsWorld::Scene {
   explicit Scene(const model::World& world, std::uint64_t seed)
       : dispatcher(&configuration),
         dynamics(&dispatcher, &broadphase, &solver, &configuration),
-        current(world.spec.current, seed) {
+        current(world.spec.current, seed),
+        vehicleHydro(vehicleHydroBody(world.spec.vehicle, world.spec.current.waterDensity)) {
     const model::PhysicsSpec& physics = world.spec.physics;
     dispatcher.setNearCallback(nearCallback);
     dynamics.setGravity(btVector3(0, 0, 0));  // net weights (weight minus buoyancy) are applied per body
     dynamics.getSolverInfo().m_numIterations = physics.solverIterations;
     dt = 1.0 / world.spec.rates.physicsHz;
 
+    dynamics.getPairCache()->setOverlapFilterCallback(&filter);
+
     auto panelShape = std::make_unique<btCompoundShape>();
     addMeshShapes(world.panelMesh, core::Pose::Identity(), physics.collisionMargin, *panelShape, shapes);
     panel.setCollisionShape(shapes.add(std::move(panelShape)));
     panel.setWorldTransform(toBt(world.spec.panel.wMp));
     panel.setFriction(std::sqrt(physics.contactFriction));
-    dynamics.addCollisionObject(&panel, kPanelGroup, kVehicleGroup | kArmGroup | kConnectorGroup);
+    filter.add(panel, {BodyKind::Panel, "panel"});
+    dynamics.addCollisionObject(&panel, collisionGroup(BodyKind::Panel), collisionMask(BodyKind::Panel));
 
-    arm = std::make_unique<VehicleArm>(world, dynamics, shapes, dt);
-    valve = std::make_unique<Valve>(world.spec.panel.valve, world.spec.panel.wMp, world.valveMesh, physics, dynamics, shapes);
+    arm = std::make_unique<VehicleArm>(world, dynamics, shapes, filter, dt);
+    valve = std::make_unique<Valve>(world.spec.panel.valve, world.spec.panel.wMp, world.valveMesh, physics,
+                                    world.spec.current.waterDensity, dynamics, shapes);
     hotstab = std::make_unique<HotStab>(world.spec.panel.hotstab, world.spec.panel.wMp, world.connectorMesh, world.socketMesh,
-                                        physics, dynamics, shapes);
+                                        physics, world.spec.current.waterDensity, dynamics, shapes);
     grasp = std::make_unique<Grasp>(*arm, dynamics, physics, dt);
     grasp->addObject(model::GraspTarget::Valve, valve->device(), world.spec.panel.valve.graspZone);
     grasp->addObject(model::GraspTarget::HotStab, hotstab->device(), world.spec.panel.hotstab.graspZone);
-
-    // Names and tags of every collision object, for ray exclusions and contact reports.
-    const model::ArmModel& model = world.arm;
-    const auto tagArmBody = [&](int body, int tag, const std::string& name) {
-      btCollisionObject* object = arm->collider(body);
-      if (!object) return;
-      object->setUserIndex(tag);
-      names[object] = name;
-    };
-    tagArmBody(-1, kTagVehicle, "vehicle");
-    for (std::size_t l = 0; l < model.links.size(); ++l) {
-      const int body = arm->bodyOf(static_cast<int>(l));
-      const btCollisionObject* object = arm->collider(body);
-      if (object) linkObjects[model.links[l].name] = object;
-      if (body >= 0 && model.links[l].parentJoint >= 0 && model.joints[model.links[l].parentJoint].type != model::JointType::Fixed) {
-        const bool isJaw = body == arm->jawBody(0) || body == arm->jawBody(1);
-        tagArmBody(body, isJaw ? kTagJaw : kTagArm, model.links[l].name);
-      }
-    }
-    linkObjects["vehicle"] = arm->collider(-1);
-    panel.setUserIndex(kTagPanel);
-    names[&panel] = "panel";
-    linkObjects["panel"] = &panel;
-    valve->device().body().setUserIndex(kTagValve);
-    names[&valve->device().body()] = "valve";
-    linkObjects["valve"] = &valve->device().body();
-    hotstab->device().body().setUserIndex(kTagConnector);
+    filter.add(valve->device().body(), {BodyKind::Valve, "valve"});
+    filter.add(hotstab->device().body(), {BodyKind::Connector, "hotstab_connector"});
     hotstab->device().body().setUserPointer(hotstab.get());
-    names[&hotstab->device().body()] = "hotstab";
-    linkObjects["hotstab"] = &hotstab->device().body();
-    hotstab->socket().setUserIndex(kTagSocket);
-    names[&hotstab->socket()] = "socket";
-    linkObjects["socket"] = &hotstab->socket();
+    filter.add(hotstab->socket(), {BodyKind::Socket, "hotstab_socket"});
+
+    // Bodies by name, for ray exclusions: every URDF link (one without geometry is its body's
+    // collider), and the vehicle with the links fixed to it.
+    const model::ArmModel& model = world.arm;
+    for (std::size_t l = 0; l < model.links.size(); ++l) {
+      const int link = static_cast<int>(l);
+      const btCollisionObject* object = arm->linkCollider(link) ? arm->linkCollider(link) : arm->collider(arm->bodyOf(link));
+      if (object) byName[model.links[l].name] = {object};
+    }
+    byName["vehicle"] = arm->vehicleColliders();
+    const std::vector<const btCollisionObject*> scene{&panel, &valve->device().body(), &hotstab->device().body(), &hotstab->socket()};
+    for (const btCollisionObject* o : scene) byName[filter.body(*o).name] = {o};
   }
 
   ~Scene() { dynamics.removeCollisionObject(&panel); }
 
+  CollisionFilter filter;  // first: the pair cache calls it until the last body has left
   btDefaultCollisionConfiguration configuration;
   btCollisionDispatcher dispatcher;
   btDbvtBroadphase broadphase;
@@ -121,9 +111,9 @@ struct PhysicsWorld::Scene {
   std::unique_ptr<HotStab> hotstab;
   std::unique_ptr<Grasp> grasp;
   Current current;
+  HydroBody vehicleHydro;
   double dt = 1e-3;
-  std::unordered_map<const btCollisionObject*, std::string> names;
-  std::unordered_map<std::string, const btCollisionObject*> linkObjects;  // ray exclusions by name
+  std::unordered_map<std::string, std::vector<const btCollisionObject*>> byName;  // ray exclusions
 
   long steps = 0;
   double valveTorque = 0.0;
@@ -162,6 +152,7 @@ void PhysicsWorld::setValveTorque(double torque) { scene_->valveTorque = torque;
 void PhysicsWorld::setConnectorForce(const core::Vec3& force) { scene_->connectorForce = force; }
 void PhysicsWorld::setMotorsEnabled(bool enabled) { scene_->arm->setMotorsEnabled(enabled); }
 double PhysicsWorld::mechanicalEnergy() const { return scene_->arm->mechanicalEnergy(); }
+std::vector<std::string> PhysicsWorld::armPairs() const { return scene_->filter.armPairNames(); }
 
 void PhysicsWorld::step(int steps) {
   for (int i = 0; i < steps && state_.fault.empty(); ++i) stepOnce();
@@ -172,8 +163,7 @@ void PhysicsWorld::stepOnce() {
   Scene& s = *scene_;
   const model::WorldSpec& spec = world_->spec;
   const double t = static_cast<double>(s.steps) * s.dt;
-  const core::Vec3 water = s.current.velocity();
-  const double density = spec.current.waterDensity;
+  const Flow flow{s.current.velocity(), s.current.acceleration(), spec.current.waterDensity};
 
   const bool perturbed = spec.perturbation.active();
   const Vector6 perturbation = perturbed ? perturbationAt(spec.perturbation, t) : Vector6::Zero();
@@ -185,7 +175,8 @@ void PhysicsWorld::stepOnce() {
   } else {
     const core::Pose wMa = s.arm->wMa();
     const core::Vec3 v = s.arm->vehicleVelocity(), omega = s.arm->vehicleAngularVelocity();
-    base += vehicleHydrodynamics(spec.vehicle, density, wMa, v, omega, water);
+    base += hydrodynamicWrench(s.vehicleHydro, wMa, v, omega, flow);
+    base += restoringWrench(s.vehicleHydro, wMa, flow.density, spec.physics.gravity);
     base += dockWrench(spec.vehicle.dock, wMa, anchor, v, omega);
     if (perturbed && spec.perturbation.kind == model::PerturbationKind::Wrench) {
       base += Wrench{wMa.linear() * perturbation.head<3>(), wMa.linear() * perturbation.tail<3>()};
@@ -193,9 +184,9 @@ void PhysicsWorld::stepOnce() {
     const core::Vec3 trim(0.0, 0.0, s.trimForce);
     base += Wrench{trim, (wMa.linear() * s.trimPoint).cross(trim)};
   }
-  s.arm->applyLoads(water, base);
-  s.valve->beforeStep(water, density, s.valveTorque);
-  s.hotstab->beforeStep(water, density, s.connectorForce);
+  s.arm->applyLoads(flow, base);
+  s.valve->beforeStep(flow, s.valveTorque);
+  s.hotstab->beforeStep(flow, s.connectorForce);
   s.grasp->applyGripTorque();
 
   s.dynamics.stepSimulation(s.dt, 0, s.dt);
@@ -238,27 +229,26 @@ void PhysicsWorld::publish() {
   out.connectorSeated = s.hotstab->seated();
   out.grasp = s.grasp->held();
 
-  // Arm contacts that are not manipulation: any arm link on the panel or socket, and any link
-  // but the gripper's (jaws and palm) on a device. The gripper touching the device it works on
-  // (the palm on a handle it lets go of) is part of handling it.
-  const btCollisionObject* palm = s.arm->collider(s.arm->palmBody());
-  out.armPanelContact = false;
+  // Arm contacts that are not manipulation: any arm link on the panel, the socket, the hull or
+  // another arm link (only the pairs of the arm's table meet), and any link but the gripper's
+  // (jaws and palm) on a device. The gripper touching the device it works on (the palm on a
+  // handle it lets go of) is part of handling it.
+  out.armContact = false;
   out.contactDescription.clear();
   btDispatcher* dispatcher = s.dynamics.getDispatcher();
-  for (int m = 0; m < dispatcher->getNumManifolds() && !out.armPanelContact; ++m) {
+  for (int m = 0; m < dispatcher->getNumManifolds() && !out.armContact; ++m) {
     const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
-    const btCollisionObject* a = manifold->getBody0();
-    const btCollisionObject* b = manifold->getBody1();
-    if (b->getUserIndex() == kTagArm || b->getUserIndex() == kTagJaw) std::swap(a, b);
-    const int link = a->getUserIndex(), other = b->getUserIndex();
-    if (link != kTagArm && link != kTagJaw) continue;
-    const bool structure = other == kTagPanel || other == kTagSocket;
-    const bool device = other == kTagValve || other == kTagConnector;
-    if (!structure && !(device && link == kTagArm && a != palm)) continue;
+    const CollisionBody& a = s.filter.body(*manifold->getBody0());
+    const CollisionBody& b = s.filter.body(*manifold->getBody1());
+    if (a.kind != BodyKind::ArmLink && b.kind != BodyKind::ArmLink) continue;
+    const CollisionBody& link = a.kind == BodyKind::ArmLink ? a : b;
+    const CollisionBody& other = a.kind == BodyKind::ArmLink ? b : a;
+    const bool device = other.kind == BodyKind::Valve || other.kind == BodyKind::Connector;
+    if (device && link.gripper) continue;
     for (int p = 0; p < manifold->getNumContacts(); ++p) {
       if (manifold->getContactPoint(p).getDistance() <= 0.0) {
-        out.armPanelContact = true;
-        out.contactDescription = s.names[a] + "–" + s.names[b];
+        out.armContact = true;
+        out.contactDescription = s.filter.pairName(*manifold->getBody0(), *manifold->getBody1());
         out.contactPoint = toEigen(manifold->getContactPoint(p).getPositionWorldOnA());
         break;
       }
@@ -278,9 +268,9 @@ bool PhysicsWorld::rayBlocked(const core::Vec3& wFrom, const core::Vec3& wTo, co
   Ray ray(toBt(wFrom), toBt(wTo));
   ray.m_collisionFilterGroup = ~0;  // a sight line meets every group, whatever their contact masks
   for (const std::string& name : ignore) {
-    const auto it = scene_->linkObjects.find(name);
-    if (it == scene_->linkObjects.end()) throw std::invalid_argument("PhysicsWorld::rayBlocked: no body named '" + name + "'");
-    ray.ignored.push_back(it->second);
+    const auto it = scene_->byName.find(name);
+    if (it == scene_->byName.end()) throw std::invalid_argument("PhysicsWorld::rayBlocked: no body named '" + name + "'");
+    ray.ignored.insert(ray.ignored.end(), it->second.begin(), it->second.end());
   }
   scene_->dynamics.rayTest(ray.m_rayFromWorld, ray.m_rayToWorld, ray);
   const double length = (wTo - wFrom).norm();

@@ -59,7 +59,8 @@ class PhysicsWorld {
   const model::TrueState& state() const { return state_; }
 
   // True when a body lies on the segment from wFrom to wTo (world frame), other than the bodies
-  // named in `ignore` (arm link names, "vehicle", "panel", "valve", "hotstab", "socket"). Hits
+  // named in `ignore` (arm link names, "vehicle" (the hull and the links fixed to it), "panel",
+  // "valve", "hotstab_connector", "hotstab_socket"). Hits
   // within 2 mm of wTo are ignored: the target itself sits on a surface.
   bool rayBlocked(const core::Vec3& wFrom, const core::Vec3& wTo, const std::vector<std::string>& ignore = {}) const;
 
@@ -72,6 +73,10 @@ class PhysicsWorld {
   // Kinetic energy of the vehicle and arm plus the potential of the arm links' net weights (J):
   // constant for a passive arm in still water but for the losses.
   double mechanicalEnergy() const;
+
+  // The pairs of arm links, and of a link and the vehicle, that may touch (collision_filter.hpp),
+  // named as the planner names its checked pairs ("part4_jaw1–part2", "part3–vehicle"), sorted.
+  std::vector<std::string> armPairs() const;
 
   const model::World& world() const { return *world_; }
 

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "physics/bullet_convert.hpp"
-#include "physics/vehicle_arm.hpp"
+#include "physics/collision_filter.hpp"
 
 namespace panelsim::physics {
 
@@ -13,13 +13,13 @@ constexpr int kStem = 5;  // the 6-DOF constraint's rotation about z
 }  // namespace
 
 Valve::Valve(const model::ValveSpec& spec, const core::Pose& wMp, const model::TriangleMesh& mesh, const model::PhysicsSpec& physics,
-             btDiscreteDynamicsWorld& dynamics, ShapeStore& shapes)
+             double waterDensity, btDiscreteDynamicsWorld& dynamics, ShapeStore& shapes)
     : spec_(spec),
       physics_(physics),
       dynamics_(dynamics),
-      device_(mesh, spec.mass, wMp * spec.pMo * aboutStem(spec.initialAngle), physics, shapes, spec.stemInertia),
+      device_(mesh, spec.mass, wMp * spec.pMo * aboutStem(spec.initialAngle), physics, waterDensity, shapes, spec.stemInertia),
       wMclosed_(wMp * spec.pMo) {
-  dynamics_.addRigidBody(&device_.body(), kValveGroup, kArmGroup | kConnectorGroup);
+  dynamics_.addRigidBody(&device_.body(), collisionGroup(BodyKind::Valve), collisionMask(BodyKind::Valve));
   // The joint frame sits at mid-range, so the stops are at ±range/2 (within Bullet's ±π).
   joint_ = std::make_unique<btGeneric6DofSpring2Constraint>(btTypedConstraint::getFixedBody(), device_.body(),
                                                             toBt(core::Pose(wMclosed_ * aboutStem(spec.range / 2))),
@@ -38,10 +38,10 @@ Valve::~Valve() {
   dynamics_.removeRigidBody(&device_.body());
 }
 
-void Valve::beforeStep(const core::Vec3& water, double waterDensity, double externalTorque) {
+void Valve::beforeStep(const Flow& flow, double externalTorque) {
   joint_->setMaxMotorForce(kStem, spec_.breakawayTorque + spec_.viscousFriction * std::abs(velocity()));
   const core::Vec3 axis = wMo().linear().col(2);
-  device_.applyLoads(water, waterDensity, physics_, core::Vec3::Zero(), externalTorque * axis);
+  device_.applyLoads(flow, physics_.gravity, core::Vec3::Zero(), externalTorque * axis);
 }
 
 double Valve::angle() const {

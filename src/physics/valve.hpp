@@ -18,14 +18,14 @@ namespace panelsim::physics {
 class Valve {
  public:
   Valve(const model::ValveSpec& spec, const core::Pose& wMp, const model::TriangleMesh& mesh, const model::PhysicsSpec& physics,
-        btDiscreteDynamicsWorld& dynamics, ShapeStore& shapes);
+        double waterDensity, btDiscreteDynamicsWorld& dynamics, ShapeStore& shapes);
   ~Valve();
   Valve(const Valve&) = delete;
   Valve& operator=(const Valve&) = delete;
 
   // Before each step: the friction bound for this step, net weight, drag and an external torque
   // about the stem (N·m, positive opening; for tests of the friction itself).
-  void beforeStep(const core::Vec3& water, double waterDensity, double externalTorque);
+  void beforeStep(const Flow& flow, double externalTorque);
   double angle() const;     // rad from closed
   double velocity() const;  // rad/s, positive opening
   core::Pose wMo() const { return device_.wMo(); }

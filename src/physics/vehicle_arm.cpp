@@ -25,7 +25,8 @@ MassProperties linkMassProperties(const model::Inertial& inertial, const core::P
 
 }  // namespace
 
-VehicleArm::VehicleArm(const model::World& world, btMultiBodyDynamicsWorld& dynamics, ShapeStore& shapes, double dt)
+VehicleArm::VehicleArm(const model::World& world, btMultiBodyDynamicsWorld& dynamics, ShapeStore& shapes, CollisionFilter& filter,
+                       double dt)
     : world_(world), dynamics_(dynamics), dt_(dt) {
   const model::ArmModel& arm = world.arm;
   const model::VehicleSpec& vehicle = world.spec.vehicle;
@@ -85,9 +86,38 @@ VehicleArm::VehicleArm(const model::World& world, btMultiBodyDynamicsWorld& dyna
     }
   }
 
+  // The water's numbers of each moving body, in its Bullet (principal) frame: its links' meshes
+  // carry the added mass of their volume and their buoyancy at their centroid (arm_buoyancy of
+  // the weight: world_spec.hpp); the box around them takes the drag.
+  const double density = world.spec.current.waterDensity;
+  hydro_.assign(nBodies, HydroBody{});
+  for (int k = 0; k < nBodies; ++k) {
+    Eigen::AlignedBox3d box;
+    core::Vec3 moment = core::Vec3::Zero();
+    double meshVolume = 0.0;
+    for (int l = 0; l < nLinks; ++l) {
+      if (bodyOfLink_[l] != k) continue;
+      for (const auto& geometry : arm.links[l].collisions) {
+        const model::TriangleMesh mesh = geometry.mesh.transformed(bodyMlink_[l]);
+        const double volume = mesh.volume();
+        meshVolume += volume;
+        moment += volume * meshMassProperties(mesh, 1.0).com;
+        box.extend(mesh.bounds());
+      }
+    }
+    HydroBody& h = hydro_[k];
+    h.mass = mass[k].mass;
+    h.volume = physics.armBuoyancy * h.mass / density;
+    h.addedMass = physics.addedMassCoefficient * density * meshVolume;
+    if (meshVolume > 0.0) h.centreOfBuoyancy = moment / meshVolume;
+    if (!box.isEmpty()) {
+      h.centreOfPressure = box.center();
+      h.quadraticDamping = boxQuadraticDamping(box.sizes() / 2.0, physics.linkDragCoefficient, density);
+    }
+  }
+
   const bool fixed = vehicle.mode == model::BaseMode::Fixed;
   body_ = std::make_unique<btMultiBody>(nBodies, vehicle.mass + vehicle.addedMass, toBt(vehicle.inertia), fixed, false);
-  linkMass_.resize(nBodies);
   for (int k = 0; k < nBodies; ++k) {
     const int l = movingLinks[k];
     const model::Joint& joint = arm.joints[arm.links[l].parentJoint];
@@ -99,54 +129,63 @@ VehicleArm::VehicleArm(const model::World& world, btMultiBodyDynamicsWorld& dyna
     toBt(core::Mat3(parentMthis.linear().transpose())).getRotation(rotParentToThis);
     const core::Vec3 axis = lMc.linear().transpose() * joint.axis;
     const core::Vec3 pivotToCom = lMc.linear().transpose() * lMc.translation();
-    linkMass_[k] = mass[k].mass;
+    // Bullet moves the link with its added mass, spread like its own mass (so it adds to the
+    // inertia about the joints as the link's mass does).
+    const double inertial = mass[k].mass + hydro_[k].addedMass;
+    const btVector3 inertia = toBt(core::Vec3(principal[k].diagonal * (inertial / mass[k].mass)));
     if (joint.type == model::JointType::Prismatic) {
-      body_->setupPrismatic(k, mass[k].mass, toBt(principal[k].diagonal), bodyOfLink_[parent], rotParentToThis, toBt(axis),
+      body_->setupPrismatic(k, inertial, inertia, bodyOfLink_[parent], rotParentToThis, toBt(axis),
                             toBt(core::Vec3(parentBodyMpivot.translation())), toBt(pivotToCom), true);
     } else {
-      body_->setupRevolute(k, mass[k].mass, toBt(principal[k].diagonal), bodyOfLink_[parent], rotParentToThis, toBt(axis),
+      body_->setupRevolute(k, inertial, inertia, bodyOfLink_[parent], rotParentToThis, toBt(axis),
                            toBt(core::Vec3(parentBodyMpivot.translation())), toBt(pivotToCom), true);
     }
   }
   body_->finalizeMultiDof();
-  body_->setHasSelfCollision(false);
   body_->setLinearDamping(0.0);  // the water's damping is modelled, Bullet's numerical one is not wanted
   body_->setAngularDamping(0.0);
   body_->setCanSleep(false);
   dynamics_.addMultiBody(body_.get());
 
-  // Collision shapes: every link's meshes in its body's frame; the vehicle hull on the base.
+  // Collision shapes: the hull on the base; every link with geometry its own collider, its meshes
+  // in its body's frame.
   const double friction = std::sqrt(physics.contactFriction);  // Bullet multiplies the two bodies' values
-  dragHalfExtents_.assign(nBodies, core::Vec3::Zero());
-  dragCentre_.assign(nBodies, core::Vec3::Zero());
-  colliders_.resize(nBodies);
-  for (int k = -1; k < nBodies; ++k) {
+  const auto makeCollider = [&](int body, const std::vector<const model::TriangleMesh*>& meshes, const std::vector<core::Pose>& poses) {
     auto compound = std::make_unique<btCompoundShape>();
-    Eigen::AlignedBox3d box;
-    for (int l = 0; l < nLinks; ++l) {
-      if (bodyOfLink_[l] != k) continue;
-      for (const auto& geometry : arm.links[l].collisions) {
-        addMeshShapes(geometry.mesh, bodyMlink_[l], physics.collisionMargin, *compound, shapes);
-        for (const auto& v : geometry.mesh.vertices) box.extend(bodyMlink_[l] * v);
-      }
-    }
-    if (k < 0) addMeshShapes(world.vehicleMesh, baseMa_, physics.collisionMargin, *compound, shapes);
-    if (compound->getNumChildShapes() == 0) continue;
-    auto collider = std::make_unique<btMultiBodyLinkCollider>(body_.get(), k);
+    for (std::size_t i = 0; i < meshes.size(); ++i) addMeshShapes(*meshes[i], poses[i], physics.collisionMargin, *compound, shapes);
+    auto collider = std::make_unique<btMultiBodyLinkCollider>(body_.get(), body);
     collider->setCollisionShape(shapes.add(std::move(compound)));
     collider->setFriction(friction);
-    if (k < 0) {
-      dynamics_.addCollisionObject(collider.get(), kVehicleGroup, kPanelGroup);
-      body_->setBaseCollider(collider.get());
-      baseCollider_ = std::move(collider);
+    return collider;
+  };
+  hull_ = makeCollider(-1, {&world.vehicleMesh}, {baseMa_});
+  body_->setBaseCollider(hull_.get());
+  filter.add(*hull_, {BodyKind::Vehicle, "vehicle", -1, false});
+  const int wrist = arm.dof() > 0 ? arm.armJoint(arm.dof() - 1).childLink : -1;
+  const auto beyondWrist = [&](int l) {
+    for (; l >= 0; l = arm.links[l].parentJoint < 0 ? -1 : arm.joints[arm.links[l].parentJoint].parentLink)
+      if (l == wrist) return true;
+    return false;
+  };
+  linkColliders_.resize(nLinks);
+  bodyColliders_.assign(nBodies, nullptr);
+  for (int l = 0; l < nLinks; ++l) {
+    if (arm.links[l].collisions.empty()) continue;
+    const int k = bodyOfLink_[l];
+    std::vector<const model::TriangleMesh*> meshes;
+    for (const auto& geometry : arm.links[l].collisions) meshes.push_back(&geometry.mesh);
+    linkColliders_[l] = makeCollider(k, meshes, std::vector<core::Pose>(meshes.size(), bodyMlink_[l]));
+    filter.add(*linkColliders_[l], {BodyKind::ArmLink, arm.links[l].name, l, beyondWrist(l)});
+    if (k >= 0 && !bodyColliders_[k]) {
+      bodyColliders_[k] = linkColliders_[l].get();
+      body_->getLink(k).m_collider = bodyColliders_[k];
     } else {
-      dynamics_.addCollisionObject(collider.get(), kArmGroup, kPanelGroup | kValveGroup | kConnectorGroup | kSocketGroup);
-      body_->getLink(k).m_collider = collider.get();
-      colliders_[k] = std::move(collider);
-      dragHalfExtents_[k] = box.sizes() / 2.0;
-      dragCentre_[k] = box.center();
+      extraColliders_.push_back(linkColliders_[l].get());
     }
   }
+  linkPose_.assign(nBodies, core::Pose::Identity());
+  linkVelocity_.assign(nBodies, core::Vec3::Zero());
+  linkOmega_.assign(nBodies, core::Vec3::Zero());
 
   // Motors, limits and mimic gears.
   const auto addConstraint = [&](std::unique_ptr<btMultiBodyConstraint> c) {
@@ -192,19 +231,45 @@ VehicleArm::VehicleArm(const model::World& world, btMultiBodyDynamicsWorld& dyna
     if (joint.mimicOf == arm.gripperJoint) jawBodies_.push_back(k);
   }
 
-  linkPose_.assign(nBodies, core::Pose::Identity());
-  linkVelocity_.assign(nBodies, core::Vec3::Zero());
-  linkOmega_.assign(nBodies, core::Vec3::Zero());
+  // The arm's pair table (sampled with the joints set up), then the colliders into the world:
+  // their broadphase pairs are filtered from the start.
+  const std::vector<model::ArmSample> samples = model::allowedCollisionSamples(arm);
+  for (const model::LinkPair& p : model::selfCollisionCandidates(arm)) {
+    if (!alwaysTouching(*linkColliders_[p.link], *linkColliders_[p.other], samples)) filter.allowPair(*linkColliders_[p.link], *linkColliders_[p.other]);
+  }
+  for (int l : model::vehicleCollisionLinks(arm)) filter.allowPair(*hull_, *linkColliders_[l]);
+  body_->setHasSelfCollision(true);
+  dynamics_.addCollisionObject(hull_.get(), collisionGroup(BodyKind::Vehicle), collisionMask(BodyKind::Vehicle));
+  for (auto& collider : linkColliders_)
+    if (collider) dynamics_.addCollisionObject(collider.get(), collisionGroup(BodyKind::ArmLink), collisionMask(BodyKind::ArmLink));
+
   place(vehicle.wMa, model::JointVector::Zero(arm.dof()), 0.0);
+}
+
+bool VehicleArm::alwaysTouching(btMultiBodyLinkCollider& a, btMultiBodyLinkCollider& b, const std::vector<model::ArmSample>& samples) {
+  struct Touch : btCollisionWorld::ContactResultCallback {
+    bool touching = false;
+    btScalar addSingleResult(btManifoldPoint& point, const btCollisionObjectWrapper*, int, int, const btCollisionObjectWrapper*, int, int) override {
+      touching = touching || point.getDistance() <= 0.0;
+      return 0;
+    }
+  };
+  for (const model::ArmSample& sample : samples) {
+    place(world_.spec.vehicle.wMa, sample.q, sample.jaw);
+    Touch touch;
+    dynamics_.contactPairTest(&a, &b, touch);
+    if (!touch.touching) return false;
+  }
+  return true;
 }
 
 VehicleArm::~VehicleArm() {
   for (auto& c : constraints_) dynamics_.removeMultiBodyConstraint(c.get());
   for (auto& l : limits_)
     if (l.active) dynamics_.removeMultiBodyConstraint(l.constraint.get());
-  for (auto& c : colliders_)
+  for (auto& c : linkColliders_)
     if (c) dynamics_.removeCollisionObject(c.get());
-  if (baseCollider_) dynamics_.removeCollisionObject(baseCollider_.get());
+  dynamics_.removeCollisionObject(hull_.get());
   dynamics_.removeMultiBody(body_.get());
 }
 
@@ -230,7 +295,16 @@ void VehicleArm::place(const core::Pose& wMa, const model::JointVector& q, doubl
   jawTarget_ = jaw;
   refresh();
   body_->updateCollisionObjectWorldTransforms(scratchRotations_, scratchOrigins_);
+  moveExtraColliders();
   updateLimits();
+}
+
+void VehicleArm::moveExtraColliders() {
+  for (btMultiBodyLinkCollider* c : extraColliders_) {
+    const btTransform wMc = c->m_link < 0 ? body_->getBaseWorldTransform() : body_->getLink(c->m_link).m_cachedWorldTransform;
+    c->setWorldTransform(wMc);
+    c->setInterpolationWorldTransform(wMc);
+  }
 }
 
 void VehicleArm::updateLimits() {
@@ -248,6 +322,8 @@ void VehicleArm::updateLimits() {
 
 void VehicleArm::moveFixedBase(const core::Pose& wMa) {
   body_->setBaseWorldTransform(toBt(core::Pose(wMa * baseMa_.inverse())));
+  // Bullet moves a fixed base's collider with it (integrateTransforms); the links fixed to it are ours.
+  moveExtraColliders();
 }
 
 void VehicleArm::setTargets(const model::JointVector& qdot, double jawTarget) {
@@ -265,25 +341,18 @@ void VehicleArm::setMotorsEnabled(bool enabled) {
   if (jawMotor_) jawMotor_->setMaxAppliedImpulse(enabled ? world_.spec.arm.jawTorqueLimit * dt_ : 0.0);
 }
 
-void VehicleArm::applyLoads(const core::Vec3& water, const Wrench& baseLoad) {
+void VehicleArm::applyLoads(const Flow& flow, const Wrench& baseLoad) {
   const model::PhysicsSpec& physics = world_.spec.physics;
   if (jawMotor_) {
     const model::Joint& gripper = world_.arm.joints[world_.arm.gripperJoint];
     const double vmax = gripper.maxVelocity > 0.0 ? gripper.maxVelocity : 1.0;
     jawMotor_->setVelocityTarget(std::clamp(physics.gripperGain * (std::max(jawTarget_, jawStop_) - jaw()), -vmax, vmax));
   }
-  const double density = world_.spec.current.waterDensity;
   for (int k = 0; k < body_->getNumLinks(); ++k) {
-    const core::Vec3 com = linkPose_[k].translation();
-    body_->addLinkForce(k, btVector3(0, 0, -(1.0 - physics.armBuoyancy) * linkMass_[k] * physics.gravity));
-    if (physics.linkDragCoefficient > 0.0 && dragHalfExtents_[k].squaredNorm() > 0.0) {
-      const core::Vec3 centre = linkPose_[k] * dragCentre_[k];
-      const core::Vec3 vCentre = linkVelocity_[k] + linkOmega_[k].cross(centre - com);
-      const core::Vec3 drag =
-          bodyDrag(physics.linkDragCoefficient, density, linkPose_[k].linear(), dragHalfExtents_[k], water - vCentre);
-      body_->addLinkForce(k, toBt(drag));
-      body_->addLinkTorque(k, toBt(core::Vec3((centre - com).cross(drag))));
-    }
+    Wrench w = restoringWrench(hydro_[k], linkPose_[k], flow.density, physics.gravity);
+    w += hydrodynamicWrench(hydro_[k], linkPose_[k], linkVelocity_[k], linkOmega_[k], flow);
+    body_->addLinkForce(k, toBt(w.force));
+    body_->addLinkTorque(k, toBt(w.torque));  // about the com: the body frame's origin
   }
   if (!body_->hasFixedBase()) {
     const core::Vec3 com = toEigen(body_->getBasePos());
@@ -295,6 +364,7 @@ void VehicleArm::applyLoads(const core::Vec3& water, const Wrench& baseLoad) {
 void VehicleArm::update() {
   stepped_ = true;
   refresh();
+  moveExtraColliders();
   updateLimits();
 }
 
@@ -371,24 +441,33 @@ int VehicleArm::palmBody() const {
   return arm.gripperJoint < 0 ? -1 : bodyOfLink_[arm.joints[arm.gripperJoint].parentLink];
 }
 
-const btCollisionObject* VehicleArm::collider(int body) const {
-  return body < 0 ? baseCollider_.get() : colliders_[body].get();
-}
+const btCollisionObject* VehicleArm::collider(int body) const { return body < 0 ? hull_.get() : bodyColliders_[body]; }
 
-btCollisionObject* VehicleArm::collider(int body) { return body < 0 ? baseCollider_.get() : colliders_[body].get(); }
+btCollisionObject* VehicleArm::collider(int body) { return body < 0 ? hull_.get() : bodyColliders_[body]; }
+
+std::vector<const btCollisionObject*> VehicleArm::vehicleColliders() const {
+  std::vector<const btCollisionObject*> out{hull_.get()};
+  for (const btMultiBodyLinkCollider* c : extraColliders_)
+    if (c->m_link < 0) out.push_back(c);
+  return out;
+}
 
 double VehicleArm::armNetWeight() const {
   double w = 0.0;
-  for (double m : linkMass_) w += (1.0 - world_.spec.physics.armBuoyancy) * m * world_.spec.physics.gravity;
+  for (const HydroBody& h : hydro_) w += (h.mass - world_.spec.current.waterDensity * h.volume) * world_.spec.physics.gravity;
   return w;
 }
 
 core::Vec3 VehicleArm::armNetWeightCentre() const {
+  // Where one vertical force equal to the net weight has the same moment as the weights at the
+  // centres of mass and the buoyancies at the centres of buoyancy.
+  const double density = world_.spec.current.waterDensity;
   core::Vec3 sum = core::Vec3::Zero();
   double total = 0.0;
   for (int k = 0; k < body_->getNumLinks(); ++k) {
-    sum += linkMass_[k] * linkPose_[k].translation();
-    total += linkMass_[k];
+    const HydroBody& h = hydro_[k];
+    sum += h.mass * linkPose_[k].translation() - density * h.volume * (linkPose_[k] * h.centreOfBuoyancy);
+    total += h.mass - density * h.volume;
   }
   return wMa().inverse() * core::Vec3(sum / total);
 }
@@ -405,8 +484,9 @@ double VehicleArm::mechanicalEnergy() const {
                       toEigen(body_->getBaseOmega()));
   }
   for (int k = 0; k < body_->getNumLinks(); ++k) {
-    energy += kinetic(linkMass_[k], toEigen(body_->getLinkInertia(k)), linkPose_[k].linear(), linkVelocity_[k], linkOmega_[k]);
-    energy += (1.0 - physics.armBuoyancy) * linkMass_[k] * physics.gravity * linkPose_[k].translation().z();
+    energy += kinetic(body_->getLinkMass(k), toEigen(body_->getLinkInertia(k)), linkPose_[k].linear(), linkVelocity_[k], linkOmega_[k]);
+    const double buoyancy = world_.spec.current.waterDensity * hydro_[k].volume;
+    energy += physics.gravity * (hydro_[k].mass * linkPose_[k].translation().z() - buoyancy * (linkPose_[k] * hydro_[k].centreOfBuoyancy).z());
   }
   return energy;
 }

@@ -4,10 +4,11 @@
 #include <fcl/math/bv/OBBRSS.h>
 #include <fcl/narrowphase/collision.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.hpp"
-#include "core/random.hpp"
+#include "model/collision_pairs.hpp"
 
 namespace panelsim::planning {
 namespace {
@@ -131,52 +132,36 @@ CollisionModel::CollisionModel(std::shared_ptr<const model::RobotModel> robot) :
   }
 
   // Environment pairs first, the bodies nearest the tip first: they meet the panel most often.
+  const std::vector<int> vehicleLinks = model::vehicleCollisionLinks(arm);
+  const auto bodyOf = [&](int link) {
+    for (int b = 0; b < static_cast<int>(arm_.size()); ++b)
+      if (arm_[b].link == link) return b;
+    return -1;
+  };
   for (int a = static_cast<int>(arm_.size()) - 1; a >= 0; --a) {
+    const bool mayTouchVehicle = std::find(vehicleLinks.begin(), vehicleLinks.end(), arm_[a].link) != vehicleLinks.end();
     for (int e = 0; e < static_cast<int>(environment_.size()); ++e) {
-      if (!arm_[a].moves() && environment_[e].mount == Mount::Vehicle) continue;  // mounted in it
+      if (!mayTouchVehicle && environment_[e].mount == Mount::Vehicle) continue;  // mounted in it
       pairs_.push_back({a, e, false});
     }
   }
-  const auto parentJointFollowsGripper = [&](int link) {
-    const int j = arm.links[link].parentJoint;
-    return j >= 0 && arm.gripperJoint >= 0 && motionAxis(arm, j).first == arm.dof();
-  };
-  const auto nearestBodyAbove = [&](int link) {
-    for (int l = link; arm.links[l].parentJoint >= 0;) {
-      l = arm.joints[arm.links[l].parentJoint].parentLink;
-      for (int b = 0; b < static_cast<int>(arm_.size()); ++b)
-        if (arm_[b].link == l) return b;
+  // Self pairs: model::selfCollisionCandidates, less those whose meshes touch at every sample.
+  const std::vector<model::ArmSample> samples = model::allowedCollisionSamples(arm);
+  for (const model::LinkPair& p : model::selfCollisionCandidates(arm)) {
+    const int a = bodyOf(p.other), b = bodyOf(p.link);
+    if (alwaysInContact(a, b, samples)) {
+      alwaysTouching_.push_back(arm_[b].name + "–" + arm_[a].name);
+      continue;
     }
-    return -1;
-  };
-  for (int a = 0; a < static_cast<int>(arm_.size()); ++a) {
-    for (int b = a + 1; b < static_cast<int>(arm_.size()); ++b) {
-      if (nearestBodyAbove(arm_[a].link) == b || nearestBodyAbove(arm_[b].link) == a) continue;  // neighbours
-      if (!arm_[a].moves() && !arm_[b].moves()) continue;
-      if (parentJointFollowsGripper(arm_[a].link) && parentJointFollowsGripper(arm_[b].link)) continue;  // the jaws
-      if (alwaysInContact(a, b)) {
-        alwaysTouching_.push_back(arm_[b].name + "–" + arm_[a].name);
-        continue;
-      }
-      pairs_.push_back({b, a, true});
-    }
+    pairs_.push_back({b, a, true});
   }
 }
 
-bool CollisionModel::alwaysInContact(int a, int b) const {
-  constexpr int kSamples = 256;
-  core::RandomStream rng(1, "allowed collision matrix");
-  const model::ArmModel& arm = robot_->arm;
+bool CollisionModel::alwaysInContact(int a, int b, const std::vector<model::ArmSample>& samples) const {
   std::array<core::Pose, kMaxLinks> bMl;
   const fcl::CollisionRequestd request;
-  for (int k = 0; k < kSamples; ++k) {
-    model::JointVector q(arm.dof());
-    for (int i = 0; i < arm.dof(); ++i) {
-      const model::Joint& j = arm.armJoint(i);
-      q[i] = std::isfinite(j.lower) && std::isfinite(j.upper) ? rng.uniform(j.lower, j.upper) : rng.uniform(-M_PI, M_PI);
-    }
-    const double jaw = arm.gripperJoint >= 0 ? rng.uniform(arm.joints[arm.gripperJoint].lower, arm.joints[arm.gripperJoint].upper) : 0.0;
-    kinematics_.compute(q, jaw, bMl.data());
+  for (const model::ArmSample& s : samples) {
+    kinematics_.compute(s.q, s.jaw, bMl.data());
     fcl::CollisionResultd result;
     fcl::collide(arm_[a].shape.geometry.get(), bMl[arm_[a].link], arm_[b].shape.geometry.get(), bMl[arm_[b].link], request, result);
     if (!result.isCollision()) return false;

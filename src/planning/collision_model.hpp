@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "model/collision_pairs.hpp"
 #include "model/robot_model.hpp"
 #include "planning/link_kinematics.hpp"
 
@@ -86,11 +87,10 @@ class CollisionModel {
 
   // The allowed-collision matrix, as the list of pairs that ARE checked: every arm body against
   // every environment body, except a body that never moves against the vehicle it is mounted in
-  // (part0 sits inside the hull); and every two arm bodies except neighbours along the chain, two
-  // bodies that never move, the jaws with each other (they meet when closed), and pairs whose
-  // meshes overlap at every one of 256 seeded random configurations (the meshes overlap by
-  // construction there: part0's casing and part2's shoulder hub; MoveIt's setup assistant drops
-  // such "default" collisions the same way). Those are listed in alwaysTouching().
+  // (part0 sits inside the hull); and the self pairs of model::selfCollisionCandidates (the rule
+  // the physics shares, model/collision_pairs.hpp) less those whose meshes overlap at every one of
+  // model::allowedCollisionSamples() (part0's casing and part2's shoulder hub), which are listed
+  // in alwaysTouching().
   const std::vector<BodyPair>& checkedPairs() const { return pairs_; }
   const std::vector<std::string>& alwaysTouching() const { return alwaysTouching_; }
   std::string pairName(const BodyPair& p) const;  // "part3–panel"
@@ -99,7 +99,7 @@ class CollisionModel {
   double axisReach(int axis) const { return axisReach_[axis]; }
 
  private:
-  bool alwaysInContact(int a, int b) const;
+  bool alwaysInContact(int a, int b, const std::vector<model::ArmSample>& samples) const;
 
   std::shared_ptr<const model::RobotModel> robot_;
   std::vector<ArmBody> arm_;

@@ -5,6 +5,17 @@
 
 namespace panelsim::sim {
 
+namespace {
+// What the arm touched, from the pair's name ("part3–panel", "part4_jaw1–part2", "part2–vehicle").
+std::string contactTarget(const model::World& world, const std::string& pair) {
+  const std::size_t dash = pair.find("–");
+  const std::string other = dash == std::string::npos ? "" : pair.substr(dash + std::string("–").size());
+  if (other == "vehicle") return "the vehicle's hull";
+  if (world.arm.linkIndex(other) >= 0) return "itself";
+  return "the panel or a device it was not handling";
+}
+}  // namespace
+
 Referee::Referee(std::shared_ptr<const model::World> world) : world_(std::move(world)) {}
 
 core::Vec3 trueEndEffector(const model::World& world, const model::TrueState& truth) {
@@ -21,7 +32,7 @@ void Referee::beginTask(model::Task) {
 void Referee::observe(const model::TrueState& truth) {
   maxValveAngle_ = std::max(maxValveAngle_, truth.valveAngle);
   connectorWasOut_ = connectorWasOut_ || truth.connectorDepth <= 0.0;
-  const std::string touching = truth.armPanelContact ? truth.contactDescription : "";
+  const std::string touching = truth.armContact ? truth.contactDescription : "";
   if (!touching.empty() && touching != touching_) contacts_.push_back({truth.time, touching, truth.contactPoint});
   touching_ = touching;
   if (!violation_.empty()) return;
@@ -29,8 +40,8 @@ void Referee::observe(const model::TrueState& truth) {
   std::snprintf(at, sizeof at, " at t = %.2f s", truth.time);
   if (!truth.fault.empty()) {
     violation_ = "physics fault: " + truth.fault + at;
-  } else if (truth.armPanelContact) {
-    violation_ = "the arm touched the panel or a device it was not handling (" + truth.contactDescription + ")" + at;
+  } else if (truth.armContact) {
+    violation_ = "the arm touched " + contactTarget(*world_, truth.contactDescription) + " (" + truth.contactDescription + ")" + at;
   } else {
     const double tolerance = world_->spec.referee.jointLimitTolerance;
     for (int i = 0; i < world_->arm.dof(); ++i) {

@@ -1,8 +1,9 @@
 #pragma once
 // The referee judges each task from the truth, which the robot never sees: the valve turned open
 // and back to closed within tolerance; the connector out of its socket and then seated; no arm
-// link touching the panel or socket, and none but the gripper's (jaws, palm) touching a device;
-// no joint past its limit; and, at each
+// link touching the panel, the socket, the vehicle's hull or another arm link (the pairs the
+// planner checks), and none but the gripper's (jaws, palm) touching a device; no joint past its
+// limit; and, at each
 // waypoint the robot says it reached, how far the end-effector really is from where the robot
 // believes it is and from the true target.
 #include <string>

@@ -51,10 +51,11 @@ std::vector<Named> shippedMeshes(const model::World& world) {
 TEST(CollisionShapes, EveryGeneratedPieceIsABoxOrACylinderWithTheSurfaceOfItsHull) {
   // Two routes to each piece's surface: the fitted primitive, and the convex hull of the piece's
   // vertices that it replaces, both with the margin. Boxes agree exactly; a cylinder lies outside
-  // its inscribed polygon by at most r (1 − cos(π/n)), and not inside it.
+  // its inscribed polygon by at most r (1 − cos(π/n)), and not inside it. The socket's pieces,
+  // sectors of its bell mouth and bore, are neither: they stay their hulls (its floor is a cylinder).
   const auto world = test::loadWorld("tank.yaml");
   core::RandomStream rng(11);
-  int boxes = 0, cylinders = 0;
+  int boxes = 0, cylinders = 0, sectors = 0;
   for (const Named& m : shippedMeshes(*world)) {
     physics::ShapeStore store;
     btCompoundShape compound;
@@ -63,9 +64,12 @@ TEST(CollisionShapes, EveryGeneratedPieceIsABoxOrACylinderWithTheSurfaceOfItsHul
     ASSERT_EQ(compound.getNumChildShapes(), static_cast<int>(components.size())) << m.name;
     for (int k = 0; k < compound.getNumChildShapes(); ++k) {
       const int type = compound.getChildShape(k)->getShapeType();
-      ASSERT_TRUE(type == BOX_SHAPE_PROXYTYPE || type == CYLINDER_SHAPE_PROXYTYPE) << m.name << " piece " << k << " stayed a hull";
+      const bool sector = m.name == "socket" && type == CONVEX_HULL_SHAPE_PROXYTYPE;
+      ASSERT_TRUE(sector || type == BOX_SHAPE_PROXYTYPE || type == CYLINDER_SHAPE_PROXYTYPE) << m.name << " piece " << k << " stayed a hull";
       double slack = 1e-5;
-      if (type == BOX_SHAPE_PROXYTYPE) {
+      if (sector) {
+        ++sectors;
+      } else if (type == BOX_SHAPE_PROXYTYPE) {
         ++boxes;
       } else {
         ++cylinders;
@@ -87,6 +91,7 @@ TEST(CollisionShapes, EveryGeneratedPieceIsABoxOrACylinderWithTheSurfaceOfItsHul
   }
   EXPECT_GT(boxes, 10);
   EXPECT_GT(cylinders, 8);
+  EXPECT_EQ(sectors, 32);  // 16 of the mouth, 16 of the bore
 }
 
 TEST(CollisionShapes, PiecesTouchingAtAVertexStayApart) {

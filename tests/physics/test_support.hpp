@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include <btBulletDynamicsCommon.h>
+
 #include "model/ik.hpp"
 #include "model/kinematics.hpp"
 #include "model/world.hpp"
@@ -25,6 +27,17 @@ inline model::Commands hold(const model::World& world, double gripper = 0.0) {
   c.gripper = gripper;
   return c;
 }
+
+// A bare Bullet world for one body at a time (no gravity: weights and buoyancies are the bodies'
+// own loads).
+struct BareWorld {
+  btDefaultCollisionConfiguration configuration;
+  btCollisionDispatcher dispatcher{&configuration};
+  btDbvtBroadphase broadphase;
+  btSequentialImpulseConstraintSolver solver;
+  btDiscreteDynamicsWorld dynamics{&dispatcher, &broadphase, &solver, &configuration};
+  BareWorld() { dynamics.setGravity(btVector3(0, 0, 0)); }
+};
 
 // Steps for `seconds` of simulated time.
 inline void run(physics::PhysicsWorld& physics, double seconds) {

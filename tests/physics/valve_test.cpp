@@ -51,7 +51,7 @@ TEST(Valve, TheJawsTurnItOpenAndAtTheStopTheWristTorqueCrossesTheThreshold) {
   const double miss = test::driveTo(physics, model::Task::Valve, world->task(model::Task::Valve).waypointOffset("manipulation"),
                                     controller.valveGripper, 4.0);
   ASSERT_LT(miss, 0.005);
-  ASSERT_FALSE(physics.state().armPanelContact) << physics.state().contactDescription;
+  ASSERT_FALSE(physics.state().armContact) << physics.state().contactDescription;
   ASSERT_LT(std::abs(physics.state().valveAngle), 1e-3);
 
   // Turn the wrist right (open) at the controller's speed, reading the torque as the sensor does,

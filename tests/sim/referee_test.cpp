@@ -71,14 +71,14 @@ TEST(Referee, ContactsLimitsAndFaultsFailTheTask) {
   r.beginTask(model::Task::Valve);
   r.observe(s);
   s.valveAngle = 0.0;
-  s.armPanelContact = true;
+  s.armContact = true;
   s.contactDescription = "part3–panel";
   s.time = 12.5;
   const sim::Verdict v = r.endTask(model::Task::Valve, s);
   EXPECT_FALSE(v.success);
   EXPECT_EQ(v.reason, "the arm touched the panel or a device it was not handling (part3–panel) at t = 12.50 s");
   r.beginTask(model::Task::Valve);
-  s.armPanelContact = false;
+  s.armContact = false;
   s.q[1] = w->arm.armJoint(1).upper + 0.05;
   EXPECT_NE(r.endTask(model::Task::Valve, s).reason.find("joint Shoulder"), std::string::npos);
 }
@@ -105,7 +105,7 @@ TEST(Referee, RecordsEachContactAsItBeginsWithItsPairAndPoint) {
   r.observe(s);
   const auto touch = [&](double t, const std::string& pair) {
     s.time = t;
-    s.armPanelContact = !pair.empty();
+    s.armContact = !pair.empty();
     s.contactDescription = pair;
     s.contactPoint = core::Vec3(t, 0.0, 0.0);
     r.observe(s);
