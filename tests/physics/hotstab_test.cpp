@@ -175,14 +175,16 @@ INSTANTIATE_TEST_SUITE_P(HotStab, Socket, ::testing::Values("contact", "capture"
 namespace {
 
 // A free connector let go at sMh (in the socket frame: z into it) and pushed along the socket axis
-// with `force` for `seconds`, the socket and the connector alone in a bare world without gravity.
-// Returns the probe's depth past the face at the end.
+// with `force` for `seconds`, the socket (physics.socket: contact) and the connector alone in a bare
+// world. Returns the probe's depth past the face at the end.
 struct Push {
   double depth = 0.0;
   bool engaged = false;
 };
 Push pushFreeConnector(const std::vector<model::Override>& overrides, const core::Pose& sMh, double force, double seconds) {
-  const auto world = test::loadWorld("tank.yaml", overrides);
+  std::vector<model::Override> contact{{"physics.socket", "contact"}};
+  contact.insert(contact.end(), overrides.begin(), overrides.end());
+  const auto world = test::loadWorld("tank.yaml", contact);
   const model::HotStabSpec& h = world->spec.panel.hotstab;
   test::BareWorld bare;
   physics::ShapeStore shapes;
