@@ -93,8 +93,8 @@ Judged judge(const std::shared_ptr<const model::World>& world, const model::Join
   out.reached = physics.state().q[joint];
   out.verdict = referee.endTask(model::Task::Valve, physics.state());
 
-  const auto collisions = std::make_shared<const planning::CollisionModel>(world);
-  const planning::Scene scene(collisions, planning::ScenePose::fromWorld(*world));
+  const auto collisions = std::make_shared<const planning::CollisionModel>(world->robot);
+  const planning::Scene scene(collisions, planning::ScenePose::fromWorld(*world->robot));
   const std::filesystem::path csv = std::filesystem::temp_directory_path() / "panelsim_cross_motion.csv";
   {
     std::ofstream f(csv);
@@ -116,7 +116,7 @@ Judged judge(const std::shared_ptr<const model::World>& world, const model::Join
 TEST(ContactWorld, BulletAndFclTestTheSameArmPairs) {
   for (const auto& world : {tank(), tank({{"arm.urdf", widenedUrdf().string()}})}) {
     const physics::PhysicsWorld physics(world, 1);
-    const planning::CollisionModel collisions(world);
+    const planning::CollisionModel collisions(world->robot);  // the test worlds have no deviations: the robot's model is the truth
     const std::vector<std::string> bullet = physics.armPairs(), fcl = plannerArmPairs(collisions);
     EXPECT_EQ(bullet, fcl);
     // Both found part2's hub inside part0's casing at every sample, and dropped the pair.
