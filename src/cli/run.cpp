@@ -38,6 +38,7 @@ void printReport(const trial::TrialResult& r) {
   for (const auto& t : r.tasks) {
     std::printf("%-8s %s in %.1f s%s%s\n", t.task.c_str(), t.success ? "SUCCEEDED" : "FAILED", t.duration,
                 t.success ? "" : (" at " + t.failedPhase + ": ").c_str(), t.success ? "" : t.reason.c_str());
+    if (t.task == "hotstab") std::printf("%-8s peak insertion force %.1f N\n", "", t.peakInsertionForce);
   }
 }
 

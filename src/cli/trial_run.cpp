@@ -39,6 +39,7 @@ nlohmann::json toJson(const trial::TrialResult& r, const TrialSetup& setup, cons
   j["tasks"] = nlohmann::json::array();
   for (const auto& t : r.tasks) {
     j["tasks"].push_back({{"task", t.task}, {"success", t.success}, {"failed_phase", t.failedPhase}, {"reason", t.reason}, {"duration_s", t.duration}});
+    if (t.task == "hotstab") j["tasks"].back()["insertion_force_n"] = t.peakInsertionForce;
   }
   j["phases"] = nlohmann::json::array();
   for (const auto& p : r.phases) {

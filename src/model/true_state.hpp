@@ -28,6 +28,9 @@ struct TrueState {
   core::Pose wMh = core::Pose::Identity();           // hot-stab connector (its object frame)
   double connectorDepth = 0.0;                       // m inserted; insertionLength when seated
   bool connectorSeated = true;
+  double insertionForce = 0.0;                       // N the socket pushed the connector back out along its axis (joint and
+                                                     // contacts), the mean over the last step() call
+
   GraspTarget grasp = GraspTarget::None;
   // An arm link on the panel, the socket, the hull or another arm link, or a link other than the
   // gripper's on a device; contactDescription names the pair as the planner does ("part3–panel",

@@ -62,6 +62,8 @@ void HotStab::engage(bool sealOnly) {
     joint_->setAngularLowerLimit(btVector3(0, 0, 0));
     joint_->setAngularUpperLimit(btVector3(0, 0, 0));
   }
+  joint_->setJointFeedback(&jointFeedback_);
+  joint_->enableFeedback(true);
   joint_->enableMotor(kAxis, true);
   joint_->setTargetVelocity(kAxis, 0.0);
   dynamics_.addConstraint(joint_.get(), true);
@@ -93,7 +95,28 @@ void HotStab::beforeStep(const Flow& flow, const core::Vec3& externalForce) {
   device_.applyLoads(flow, physics_.gravity, externalForce, core::Vec3::Zero());
 }
 
-void HotStab::afterStep() {
+double HotStab::measureInsertionForce(double dt) const {
+  core::Vec3 onConnector = core::Vec3::Zero();
+  if (joint_) onConnector += toEigen(jointFeedback_.m_appliedForceBodyB);
+  // Contact impulses act along +n (and the friction directions) on body A, the opposite on B.
+  btDispatcher* dispatcher = dynamics_.getDispatcher();
+  for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
+    const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
+    const bool connectorIsA = manifold->getBody0() == &device_.body() && manifold->getBody1() == &socket_;
+    const bool connectorIsB = manifold->getBody1() == &device_.body() && manifold->getBody0() == &socket_;
+    if (!connectorIsA && !connectorIsB) continue;
+    for (int k = 0; k < manifold->getNumContacts(); ++k) {
+      const btManifoldPoint& pt = manifold->getContactPoint(k);
+      const btVector3 impulse = pt.m_normalWorldOnB * pt.getAppliedImpulse() + pt.m_lateralFrictionDir1 * pt.m_appliedImpulseLateral1 +
+                                pt.m_lateralFrictionDir2 * pt.m_appliedImpulseLateral2;
+      onConnector += (connectorIsA ? 1.0 : -1.0) * toEigen(impulse) / dt;
+    }
+  }
+  return -onConnector.dot(wMs_.linear().col(2));  // the axis points in, towards the seat
+}
+
+void HotStab::afterStep(double dt) {
+  insertionForce_ = measureInsertionForce(dt);
   const core::Vec3 axis = wMs_.linear().col(2);
   const double s = position();
   const core::Pose sMh = wMs_.inverse() * wMh();

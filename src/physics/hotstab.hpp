@@ -49,20 +49,26 @@ class HotStab {
   // Before each step: the friction bound, the water's loads and an external force (world, at the
   // connector's object origin; for tests).
   void beforeStep(const Flow& flow, const core::Vec3& externalForce);
-  // After each step: leaves or takes the joint.
-  void afterStep();
+  // After each step of dt seconds: measures the socket's push on the connector, then leaves or
+  // takes the joint.
+  void afterStep(double dt);
 
   bool engaged() const { return joint_ != nullptr && !sealOnly_; }  // on its joint, which stands for the bore
   bool inSocket() const { return joint_ != nullptr; }                // on it or in the seal
   double position() const;  // s: 0 seated, negative out (m), along the socket axis
   double depth() const;     // m of probe past the socket face, in the mouth (0 when out)
   bool seated() const;
+  // The socket's push on the connector back out along its axis over the last step (N; negative
+  // when it pulled it in): the joint's (friction, detent, the seat's stop) and the bore's contacts'
+  // normal and friction forces. What a load cell on the probe would read as insertion resistance.
+  double insertionForce() const { return insertionForce_; }
   core::Pose wMh() const { return device_.wMo(); }
   const core::Pose& wMs() const { return wMs_; }  // the seated object frame (the socket)
   DeviceBody& device() { return device_; }
   btCollisionObject& socket() { return socket_; }
 
  private:
+  double measureInsertionForce(double dt) const;
   void engage(bool sealOnly);
   void release();
 
@@ -73,6 +79,8 @@ class HotStab {
   core::Pose wMs_;
   btCollisionObject socket_;
   std::unique_ptr<btGeneric6DofSpring2Constraint> joint_;
+  btJointFeedback jointFeedback_;
+  double insertionForce_ = 0.0;
   bool sealOnly_ = false;  // contact: the joint is the seal's friction alone
 };
 

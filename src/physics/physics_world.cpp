@@ -113,6 +113,7 @@ struct PhysicsWorld::Scene {
   Current current;
   HydroBody vehicleHydro;
   double dt = 1e-3;
+  double insertionImpulse = 0.0, impulseTime = 0.0;  // the socket's push over the steps since publish()
   std::unordered_map<std::string, std::vector<const btCollisionObject*>> byName;  // ray exclusions
 
   long steps = 0;
@@ -192,7 +193,9 @@ void PhysicsWorld::stepOnce() {
   s.dynamics.stepSimulation(s.dt, 0, s.dt);
 
   s.arm->update();
-  s.hotstab->afterStep();
+  s.hotstab->afterStep(s.dt);
+  s.insertionImpulse += s.hotstab->insertionForce() * s.dt;
+  s.impulseTime += s.dt;
   s.grasp->update();
   ++s.steps;
   s.current.step(s.dt);
@@ -227,6 +230,8 @@ void PhysicsWorld::publish() {
   out.wMh = s.hotstab->wMh();
   out.connectorDepth = s.hotstab->depth();
   out.connectorSeated = s.hotstab->seated();
+  out.insertionForce = s.impulseTime > 0.0 ? s.insertionImpulse / s.impulseTime : 0.0;
+  s.insertionImpulse = s.impulseTime = 0.0;
   out.grasp = s.grasp->held();
 
   // Arm contacts that are not manipulation: any arm link on the panel, the socket, the hull or

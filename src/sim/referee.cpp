@@ -23,8 +23,10 @@ core::Vec3 trueEndEffector(const model::World& world, const model::TrueState& tr
   return wMb.inverse() * truth.wMl[world.arm.tipLink].translation();
 }
 
-void Referee::beginTask(model::Task) {
+void Referee::beginTask(model::Task task) {
+  task_ = task;
   maxValveAngle_ = 0.0;
+  peakInsertionForce_ = 0.0;
   connectorWasOut_ = false;
   violation_.clear();
 }
@@ -32,6 +34,7 @@ void Referee::beginTask(model::Task) {
 void Referee::observe(const model::TrueState& truth) {
   maxValveAngle_ = std::max(maxValveAngle_, truth.valveAngle);
   connectorWasOut_ = connectorWasOut_ || truth.connectorDepth <= 0.0;
+  if (task_ == model::Task::HotStab) peakInsertionForce_ = std::max(peakInsertionForce_, truth.insertionForce);
   const std::string touching = truth.armContact ? truth.contactDescription : "";
   if (!touching.empty() && touching != touching_) contacts_.push_back({truth.time, touching, truth.contactPoint});
   touching_ = touching;
@@ -68,6 +71,12 @@ void Referee::waypoint(model::Task task, const std::string& name, const core::Ve
 
 Verdict Referee::endTask(model::Task task, const model::TrueState& truth) {
   observe(truth);
+  Verdict v = judge(task, truth);
+  v.peakInsertionForce = task == model::Task::HotStab ? peakInsertionForce_ : 0.0;
+  return v;
+}
+
+Verdict Referee::judge(model::Task task, const model::TrueState& truth) const {
   if (!violation_.empty()) return {false, violation_};
   const double tol = world_->spec.referee.valveTolerance;
   char b[160];

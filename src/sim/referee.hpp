@@ -34,6 +34,9 @@ struct Contact {
 struct Verdict {
   bool success = false;
   std::string reason;  // why not, when not
+  // Hot-stab: the largest push the socket took back along its axis in the task (N), the probe's
+  // insertion resistance (friction, detent, the bore's walls when it jams, the seat's stop).
+  double peakInsertionForce = 0.0;
 };
 
 class Referee {
@@ -52,8 +55,12 @@ class Referee {
   const std::vector<Contact>& contacts() const { return contacts_; }
 
  private:
+  Verdict judge(model::Task task, const model::TrueState& truth) const;
+
   std::shared_ptr<const model::World> world_;
+  model::Task task_ = model::Task::Valve;
   double maxValveAngle_ = 0.0;
+  double peakInsertionForce_ = 0.0;
   bool connectorWasOut_ = false;
   std::string violation_;  // the first contact, limit or fault seen in this task
   std::vector<WaypointError> errors_;

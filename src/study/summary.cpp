@@ -66,6 +66,11 @@ struct Trials {
         }
   }
   const std::string& at(const Row& row, const std::string& task, const char* column) const { return row[t.column(task + "_" + column)]; }
+  // The hot-stab's peak insertion force, "" where not measured (a study written before it was).
+  std::string insertionForce(const Row& row) const {
+    const int c = t.column("hotstab_insertion_force_n");
+    return c < 0 ? "" : row[c];
+  }
   // A task counts where it ran, or where the trial died before any task could report.
   bool ran(const Row& row, const std::string& task) const {
     return !at(row, task, "success").empty() || row[status] == "error" || row[status] == "crashed";
@@ -94,17 +99,19 @@ json outcome(const Trials& trials, const Rows& rows) {
   json out = rate(ok, static_cast<int>(rows.size()));
   for (const std::string& task : trials.tasks) {
     int n = 0, k = 0;
-    std::vector<double> ee, target;
+    std::vector<double> ee, target, force;
     for (const Row* row : rows) {
       if (!trials.ran(*row, task)) continue;
       ++n;
       k += trials.ok(*row, task);
       if (const std::string& e = trials.at(*row, task, "ee_error_m"); !e.empty()) ee.push_back(std::stod(e));
       if (const std::string& e = trials.at(*row, task, "target_error_m"); !e.empty()) target.push_back(std::stod(e));
+      if (const std::string f = trials.insertionForce(*row); task == "hotstab" && !f.empty()) force.push_back(std::stod(f));
     }
     out["tasks"][task] = rate(k, n);
     out["tasks"][task]["ee_error_m"] = distribution(ee);
     out["tasks"][task]["target_error_m"] = distribution(target);
+    if (task == "hotstab") out["tasks"][task]["insertion_force_n"] = distribution(force);
   }
   return out;
 }
@@ -166,6 +173,13 @@ std::string millimetres(const json& d, const char* key) {
   if (!d.contains(key)) return "-";
   char b[32];
   std::snprintf(b, sizeof b, "%.1f", 1000.0 * d[key].get<double>());
+  return b;
+}
+
+std::string newtons(const json& d, const char* key) {
+  if (!d.contains(key)) return "-";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.1f", d[key].get<double>());
   return b;
 }
 
@@ -326,6 +340,10 @@ SummaryFiles writeSummary(const std::filesystem::path& dir) {
     md << "| " << task << " | " << percent(r) << " | " << millimetres(r["ee_error_m"], "median") << " | " << millimetres(r["ee_error_m"], "p90")
        << " | " << millimetres(r["target_error_m"], "median") << " |\n";
   }
+  if (const json f = s["tasks"].value("hotstab", json::object()).value("insertion_force_n", json::object()); f.value("n", 0) > 0) {
+    md << "\nHot-stab insertion force, the socket's largest push back along its axis in each trial (N): median " << newtons(f, "median")
+       << ", p90 " << newtons(f, "p90") << ", max " << newtons(f, "max") << ".\n";
+  }
   std::string fixed;
   for (const auto& [key, dist] : meta.factors)
     if (dist == "fixed" && !s["factors"][key]["levels"].empty())
@@ -336,15 +354,20 @@ SummaryFiles writeSummary(const std::filesystem::path& dir) {
     if (dist == "fixed") continue;  // one level: the overall rates
     const json& factor = s["factors"][key];
     md << "\n## " << key << " (" << dist << ")\n\n| value | trials | success |";
-    for (const std::string& task : trials.tasks) md << " " << task << " | " << task << " ee error median | " << task << " target error median |";
+    const bool forces = s["tasks"].value("hotstab", json::object()).value("insertion_force_n", json::object()).value("n", 0) > 0;
+    for (const std::string& task : trials.tasks) {
+      md << " " << task << " | " << task << " ee error median | " << task << " target error median |";
+      if (task == "hotstab" && forces) md << " hotstab insertion force median (N) |";
+    }
     md << "\n|---|---|---|";
-    for (std::size_t k = 0; k < trials.tasks.size(); ++k) md << "---|---|---|";
+    for (const std::string& task : trials.tasks) md << (task == "hotstab" && forces ? "---|---|---|---|" : "---|---|---|");
     md << "\n";
     for (const json& level : factor["levels"]) {
       md << "| " << levelLabel(level) << " | " << level["n"].get<int>() << " | " << percent(level) << " |";
       for (const std::string& task : trials.tasks) {
         const json& r = level["tasks"][task];
         md << " " << percent(r) << " | " << millimetres(r["ee_error_m"], "median") << " | " << millimetres(r["target_error_m"], "median") << " |";
+        if (task == "hotstab" && forces) md << " " << newtons(r["insertion_force_n"], "median") << " |";
       }
       md << "\n";
     }

@@ -31,6 +31,7 @@ std::vector<std::string> csvHeader(const StudySpec& spec) {
   h.push_back("error");
   for (const char* task : {"valve", "hotstab"})
     for (const char* c : kTaskColumns) h.push_back(std::string(task) + "_" + c);
+  h.push_back("hotstab_insertion_force_n");
   h.push_back("simulated_time_s");
   h.push_back("wall_time_s");
   return h;
@@ -43,6 +44,7 @@ std::string formatRow(const TrialRow& row) {
   fields.push_back(row.error);
   for (const TaskColumns* t : {&row.valve, &row.hotstab})
     for (auto& f : taskFields(*t)) fields.push_back(f);
+  fields.push_back(row.insertionForce);
   fields.push_back(row.simulatedTime);
   fields.push_back(row.wallTime);
   std::string line;
@@ -97,6 +99,7 @@ TrialRow parseRow(const StudySpec& spec, const std::string& line) {
     t->believedError = f[i++];
     t->targetError = f[i++];
   }
+  r.insertionForce = f[i++];
   r.simulatedTime = f[i++];
   r.wallTime = f[i++];
   return r;
@@ -115,6 +118,7 @@ TrialRow rowFromResult(std::uint64_t index, std::uint64_t seed, std::vector<std:
     c.failedPhase = t.failedPhase;
     c.reason = t.reason;
     c.duration = core::formatNumber(t.duration);
+    if (t.task == "hotstab") row.insertionForce = core::formatNumber(t.peakInsertionForce);
     double believed = -1.0, target = -1.0;
     for (const trial::WaypointError& e : result.waypointErrors) {
       if (e.task != t.task) continue;

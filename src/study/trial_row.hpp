@@ -31,6 +31,7 @@ struct TrialRow {
   TrialStatus status = TrialStatus::Ok;
   std::string error;                 // for error and crashed
   TaskColumns valve, hotstab;
+  std::string insertionForce;        // N, the hot-stab's peak insertion resistance (hotstab_insertion_force_n)
   std::string simulatedTime;
   std::string wallTime;              // the one column that differs between runs
 };

@@ -36,6 +36,7 @@ Intervention runIntervention(std::shared_ptr<const model::World> world, const st
     outcome.task = model::taskName(task);
     outcome.duration = sim.time() - start;
     outcome.success = completed && verdict.success;
+    outcome.peakInsertionForce = verdict.peakInsertionForce;
     if (const mission::PhaseRecord* failed = executive.failure()) {
       outcome.failedPhase = failed->name;
       outcome.reason = failed->reason;

@@ -22,6 +22,7 @@ struct TaskOutcome {
   std::string failedPhase;  // empty on success
   std::string reason;
   double duration = 0.0;    // s of simulated time
+  double peakInsertionForce = 0.0;  // N, hot-stab: the socket's largest push back along its axis (sim::Verdict)
 };
 
 struct TrialResult {

@@ -64,6 +64,22 @@ TEST_P(Socket, ComesOutOnlyWhenPulledHarderThanDetentAndFriction) {
   EXPECT_TRUE(physics.state().fault.empty()) << physics.state().fault;
 }
 
+TEST_P(Socket, TheInsertionForceIsWhatTheSeatedSocketResists) {
+  // Still water and a horizontal axis: the connector's net weight has no axial part. Pushed into
+  // the seat's stop the socket pushes back as hard; pulled below detent + friction it holds the
+  // connector in with as much (a negative insertion force).
+  const auto world = test::loadWorld("tank.yaml", {{"physics.socket", GetParam()}, {"current.model", "constant"}, {"current.speed", "0"}});
+  ASSERT_NEAR(axis(*world).z(), 0.0, 1e-9);
+  const model::HotStabSpec& h = world->spec.panel.hotstab;
+  physics::PhysicsWorld physics(world, 1);
+  pushFor(physics, 30.0, 1.0);
+  EXPECT_NEAR(physics.state().insertionForce, 30.0, 0.5);
+  const double pull = 0.5 * (h.detentForce + h.insertionFriction);
+  pushFor(physics, -pull, 1.0);
+  EXPECT_TRUE(physics.state().connectorSeated);
+  EXPECT_NEAR(physics.state().insertionForce, -pull, 0.5);
+}
+
 TEST_P(Socket, SeatsOnlyWhenPushedPastTheDetent) {
   const auto world = tank(GetParam());
   const model::HotStabSpec& h = world->spec.panel.hotstab;
@@ -174,12 +190,15 @@ INSTANTIATE_TEST_SUITE_P(HotStab, Socket, ::testing::Values("contact", "capture"
 
 namespace {
 
-// A free connector let go at sMh (in the socket frame: z into it) and pushed along the socket axis
-// with `force` for `seconds`, the socket (physics.socket: contact) and the connector alone in a bare
-// world. Returns the probe's depth past the face at the end.
+// A connector let go at sMh (in the socket frame: z into it) and pushed along the socket axis with
+// `force` for `seconds` by a hand that holds it square (its rotation locked; a free probe pushed at
+// its centre pivots on whatever it touches first and swings off the housing), the socket
+// (physics.socket: contact) and the connector alone in a bare world, which has no panel behind the
+// housing. Returns the probe's depth past the face at the end.
 struct Push {
   double depth = 0.0;
   bool engaged = false;
+  double insertionForce = 0.0;  // N, the socket's push back at the last step
 };
 Push pushFreeConnector(const std::vector<model::Override>& overrides, const core::Pose& sMh, double force, double seconds) {
   std::vector<model::Override> contact{{"physics.socket", "contact"}};
@@ -196,18 +215,19 @@ Push pushFreeConnector(const std::vector<model::Override>& overrides, const core
   while (hotstab.inSocket()) {
     hotstab.beforeStep(still, -60.0 * axis);
     bare.dynamics.stepSimulation(1e-3, 0, 1e-3);
-    hotstab.afterStep();
+    hotstab.afterStep(1e-3);
   }
   btRigidBody& body = hotstab.device().body();
   body.setCenterOfMassTransform(physics::toBt(core::Pose(hotstab.wMs() * sMh * hotstab.device().cMo().inverse())));
   body.setLinearVelocity(btVector3(0, 0, 0));
   body.setAngularVelocity(btVector3(0, 0, 0));
+  body.setAngularFactor(0.0);
   for (int i = 0; i < static_cast<int>(seconds * 1000); ++i) {
     hotstab.beforeStep(still, force * axis);
     bare.dynamics.stepSimulation(1e-3, 0, 1e-3);
-    hotstab.afterStep();
+    hotstab.afterStep(1e-3);
   }
-  return {hotstab.depth(), hotstab.engaged()};
+  return {hotstab.depth(), hotstab.engaged(), hotstab.insertionForce()};
 }
 
 core::Pose offAxis(double lateral, double beforeFace, const model::World& w) {
@@ -218,12 +238,14 @@ core::Pose offAxis(double lateral, double beforeFace, const model::World& w) {
 
 TEST(ContactSocket, AProbeLandingOnTheBellMouthSlidesInToTheLatch) {
   // 15 mm off the axis, 2 cm before the face: its rim lands on the 30° cone, which steers it in;
-  // 20 N is more than the seal's friction and less than the detent's: it stops on the latch.
+  // 6 N is more than the seal's friction and less than the detent's: it stops in the latch. (A
+  // 20 N push arrives at the latch fast enough to run through the detent's centimetre and seat.)
   const auto world = tank();
   const model::HotStabSpec& h = world->spec.panel.hotstab;
-  const Push p = pushFreeConnector({{"physics.gravity", "0"}}, offAxis(0.015, 0.02, *world), 20.0, 3.0);
+  const Push p = pushFreeConnector({{"physics.gravity", "0"}}, offAxis(0.015, 0.02, *world), 6.0, 3.0);
   EXPECT_TRUE(p.engaged);
-  EXPECT_NEAR(p.depth, h.insertionLength - h.detentTravel, 0.003);
+  EXPECT_GT(p.depth, h.insertionLength - h.detentTravel - 0.003);  // on the latch, in its detent...
+  EXPECT_LT(p.depth, h.insertionLength - 0.002);                   // ...and not seated
 }
 
 TEST(ContactSocket, AProbeOutsideTheMouthStopsOnTheFace) {
@@ -240,6 +262,24 @@ TEST(ContactSocket, FrictionBeyondTheConesAngleWedgesTheProbeOnIt) {
   const Push p = pushFreeConnector({{"physics.gravity", "0"}, {"physics.contact_friction", "3"}}, offAxis(0.015, 0.02, *world), 20.0, 3.0);
   EXPECT_FALSE(p.engaged);
   EXPECT_LT(p.depth, 0.02);  // on the cone, short of the bore
+}
+
+TEST(ContactSocket, WhereverThePushedProbeStopsTheSocketTakesThePush) {
+  // At rest under a 20 N push (no gravity, still water), the socket pushes back 20 N along its
+  // axis: through the joint's stop when it slid in and seated, through the face's or the cone's
+  // contacts (normal and friction) when it stopped outside or wedged (there within 1 N: the
+  // wedged probe still creeps as the solver's friction rows settle).
+  const auto world = tank();
+  const std::vector<model::Override> noGravity{{"physics.gravity", "0"}};
+  const Push latched = pushFreeConnector(noGravity, offAxis(0.015, 0.02, *world), 20.0, 3.0);
+  const Push onFace = pushFreeConnector(noGravity, offAxis(0.03, 0.02, *world), 20.0, 3.0);
+  const Push wedged = pushFreeConnector({{"physics.gravity", "0"}, {"physics.contact_friction", "3"}}, offAxis(0.015, 0.02, *world), 20.0, 3.0);
+  ASSERT_TRUE(latched.engaged);
+  ASSERT_FALSE(onFace.engaged);
+  ASSERT_FALSE(wedged.engaged);
+  EXPECT_NEAR(latched.insertionForce, 20.0, 0.5);
+  EXPECT_NEAR(onFace.insertionForce, 20.0, 1.0);
+  EXPECT_NEAR(wedged.insertionForce, 20.0, 1.0);
 }
 
 TEST(Grasp, JawsClosingOnNothingCloseFully) {

@@ -63,6 +63,25 @@ TEST(Referee, TheConnectorMustComeOutAndBeSeated) {
   EXPECT_TRUE(r.endTask(model::Task::HotStab, s).success);
 }
 
+TEST(Referee, TheHotStabsVerdictCarriesItsPeakInsertionForce) {
+  const auto w = tank();
+  sim::Referee r(w);
+  model::TrueState s = restState(*w, w->initialArmPosture(model::Task::HotStab));
+  r.beginTask(model::Task::Valve);  // the valve's task does not count the socket's loads
+  s.insertionForce = 50.0;
+  r.observe(s);
+  EXPECT_EQ(r.endTask(model::Task::Valve, s).peakInsertionForce, 0.0);
+  r.beginTask(model::Task::HotStab);
+  for (const double f : {-30.0, 12.5, 41.0, 3.0}) {
+    s.insertionForce = f;
+    r.observe(s);
+  }
+  EXPECT_EQ(r.endTask(model::Task::HotStab, s).peakInsertionForce, 41.0);
+  r.beginTask(model::Task::HotStab);  // each task starts from nothing
+  s.insertionForce = 2.0;
+  EXPECT_EQ(r.endTask(model::Task::HotStab, s).peakInsertionForce, 2.0);
+}
+
 TEST(Referee, ContactsLimitsAndFaultsFailTheTask) {
   const auto w = tank();
   sim::Referee r(w);

@@ -77,3 +77,29 @@ TEST(Summary, LevelsInNumericOrderAndSplitByTheController) {
   EXPECT_EQ(s["failures"][0]["count"], 2);
   EXPECT_EQ(s["failures"][0]["reason"], "still 2.0–3.1 cm away");
 }
+
+TEST(Summary, TheHotStabsInsertionForcePerLevelWhereTheRowsHaveIt) {
+  const auto dir = test::freshDir("summary_insertion_force");
+  const std::string header =
+      "index,seed,physics.socket,status,error,valve_success,valve_failed_phase,valve_reason,valve_duration_s,valve_ee_error_m,"
+      "valve_target_error_m,hotstab_success,hotstab_failed_phase,hotstab_reason,hotstab_duration_s,hotstab_ee_error_m,"
+      "hotstab_target_error_m,hotstab_insertion_force_n,simulated_time_s,wall_time_s";
+  const auto hotstab = [](int index, const std::string& socket, double force) {
+    return std::to_string(index) + ",1," + socket + ",ok,,,,,,,,1,,,30,0.005,0.004," + std::to_string(force) + ",30,1.0";
+  };
+  writeFolder(dir, R"([{"key": "physics.socket", "distribution": "levels"}])", header,
+              {hotstab(0, "capture", 10.0), hotstab(1, "contact", 40.0), hotstab(2, "capture", 12.0), hotstab(3, "contact", 60.0)});
+  study::writeSummary(dir);
+  std::ifstream in(dir / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  EXPECT_EQ(s["tasks"]["hotstab"]["insertion_force_n"]["max"], 60.0);
+  const auto& levels = s["factors"]["physics.socket"]["levels"];
+  ASSERT_EQ(levels.size(), 2u);
+  EXPECT_EQ(levels[0]["level"], "capture");
+  EXPECT_DOUBLE_EQ(levels[0]["tasks"]["hotstab"]["insertion_force_n"]["mean"].get<double>(), 11.0);
+  EXPECT_DOUBLE_EQ(levels[1]["tasks"]["hotstab"]["insertion_force_n"]["mean"].get<double>(), 50.0);
+  std::ifstream md(dir / "summary.md");
+  const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("Hot-stab insertion force"), std::string::npos);
+  EXPECT_NE(text.find("hotstab insertion force median (N)"), std::string::npos);
+}
