@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Writes the project's meshes (meshes/*.obj) and the ARM5E URDF (worlds/robots/arm5e.urdf).
+"""Writes the project's meshes (meshes/*.obj), the ARM5E URDF (worlds/robots/arm5e.urdf) and a
+6-DOF test arm (worlds/robots/arm6.urdf: the ARM5E with a two-axis wrist, see arm6 below).
 
 The arm's kinematics are the numbers of ../shared/FACTS.md (UWSim's g500ARM5.urdf, built on the
 DH model of the ARM5E); its shapes approximate the real arm with boxes and cylinders at real
@@ -179,16 +180,17 @@ MASSES = {"part0": 5.0, "part1": 4.0, "part2": 8.0, "part3": 6.0, "part4_base": 
 def fmt(x):
     return ("%.12g" % x) if abs(x) > 1e-12 else "0"
 
-def write_urdf(links):
+def urdf_writers(links, masses, mesh_file):
+    """The <link> and <joint> writers of a URDF whose links are `links` (meshes in the link frame)."""
     def inertial(name):
-        com, I = inertia_about_com(links[name], MASSES[name])
+        com, I = inertia_about_com(links[name], masses[name])
         return ("    <inertial>\n      <origin xyz=\"%s %s %s\" rpy=\"0 0 0\"/>\n      <mass value=\"%s\"/>\n"
                 "      <inertia ixx=\"%s\" ixy=\"%s\" ixz=\"%s\" iyy=\"%s\" iyz=\"%s\" izz=\"%s\"/>\n    </inertial>\n"
-                % (fmt(com[0]), fmt(com[1]), fmt(com[2]), fmt(MASSES[name]), fmt(I[0][0]), fmt(I[0][1]), fmt(I[0][2]),
+                % (fmt(com[0]), fmt(com[1]), fmt(com[2]), fmt(masses[name]), fmt(I[0][0]), fmt(I[0][1]), fmt(I[0][2]),
                    fmt(I[1][1]), fmt(I[1][2]), fmt(I[2][2])))
 
     def link(name):
-        mesh = "../../meshes/arm5e_%s.obj" % name
+        mesh = "../../meshes/%s" % mesh_file(name)
         geo = "      <geometry><mesh filename=\"%s\"/></geometry>\n" % mesh
         return ("  <link name=\"%s\">\n%s    <visual>\n%s    </visual>\n    <collision>\n%s    </collision>\n  </link>\n"
                 % (name, inertial(name), geo, geo))
@@ -204,6 +206,10 @@ def write_urdf(links):
             s += "    <mimic joint=\"%s\" multiplier=\"1\" offset=\"0\"/>\n" % mimic
         return s + "  </joint>\n"
 
+    return link, joint
+
+def write_urdf(links):
+    link, joint = urdf_writers(links, MASSES, lambda name: "arm5e_%s.obj" % name)
     out = ["<?xml version=\"1.0\"?>\n",
            "<!-- ARM5E (CSIP Light-Weight ARM5E) for panelsim. Written by scripts/make_models.py; edit that script,\n"
            "     not this file. Kinematics: ../shared/FACTS.md (UWSim g500ARM5.urdf, on the DH model of the ARM5E).\n"
@@ -233,6 +239,69 @@ def write_urdf(links):
                      (-0.05816, 1.337696, 10, 1.0), mimic="JawOpening"))
     out.append("</robot>\n")
     with open(os.path.join(ROOT, "worlds", "robots", "arm5e.urdf"), "w") as f:
+        f.write("".join(out))
+
+# ---------------------------------------------------------------- the 6-DOF test arm
+# The ARM5E's slew, shoulder and elbow, then a two-axis wrist before its roll: wrist_pitch (about
+# the elbow's axis) and wrist_yaw (across the arm's plane), 35 mm apart, ending where the ARM5E's
+# wrist is, so that with both at 0 the tool is where the ARM5E's is (its postures with two zeros
+# added work). Its own link and joint names, so that a world for it must name them (base_link,
+# tip_link, the gripper marker's link). wrist_yaw's effort is 0 (not known): panelsim's rule
+# sizes it (worlds/README.md, "Another arm"); wrist_roll is continuous without a <limit>.
+TOOL_ANGLE = 1.972222055 - PI / 2             # the tool axis in the forearm's plane (ARM5E JawRotate's yaw − 90°)
+TOOL_AXIS = (math.cos(TOOL_ANGLE), math.sin(TOOL_ANGLE), 0.0)
+WRIST_PITCH = tuple(WRIST[i] - 0.07 * TOOL_AXIS[i] for i in range(3))
+
+def arm6_links(arm5e):
+    links = {name: arm5e[part] for name, part in (("base_link", "part0"), ("link1", "part1"), ("link2", "part2"),
+                                                  ("palm", "part4_base"), ("jaw_lower", "part4_jaw1"), ("jaw_upper", "part4_jaw2"))}
+    m = Mesh().cylinder(0.045, -0.045, 0.045)                               # elbow hub
+    end = tuple(WRIST_PITCH[i] - 0.04 * TOOL_AXIS[i] for i in range(3))
+    m.beam((0.03, 0.005, 0.0), end, 0.03, 0.03)                             # forearm, to the wrist's pitch hub
+    links["link3"] = m
+    m = Mesh().cylinder(0.035, -0.035, 0.035)                               # pitch hub (about z)
+    m.beam((0.0, 0.0, 0.0), (0.02 * TOOL_AXIS[0], 0.02 * TOOL_AXIS[1], 0.0), 0.025, 0.025)
+    links["link4"] = m
+    links["link5"] = Mesh().cylinder(0.03, -0.03, 0.03, rpy(PI / 2, 0, 0))  # yaw hub (about its y)
+    return links
+
+ARM6_MASSES = {"base_link": 5.0, "link1": 4.0, "link2": 8.0, "link3": 5.0, "link4": 0.8, "link5": 0.7, "palm": 3.5,
+               "jaw_lower": 0.4, "jaw_upper": 0.45}
+ARM6_MESHES = {"base_link": "arm5e_part0.obj", "link1": "arm5e_part1.obj", "link2": "arm5e_part2.obj", "palm": "arm5e_part4_base.obj",
+               "jaw_lower": "arm5e_part4_jaw1.obj", "jaw_upper": "arm5e_part4_jaw2.obj"}
+
+def write_arm6_urdf(links):
+    link, joint = urdf_writers(links, ARM6_MASSES, lambda name: ARM6_MESHES.get(name, "arm6_%s.obj" % name))
+    out = ["<?xml version=\"1.0\"?>\n",
+           "<!-- A 6-DOF test arm for panelsim (issue 15): the ARM5E of arm5e.urdf with a two-axis wrist added before\n"
+           "     its roll. Written by scripts/make_models.py; edit that script, not this file. Not a real arm:\n"
+           "     masses and efforts are estimates; wrist_yaw's effort is 0 (unknown) on purpose. -->\n",
+           "<robot name=\"arm6\">\n"]
+    out.append(link("base_link"))
+    out.append("  <link name=\"arm_base\"/>\n")
+    out.append(joint("base_link_to_arm_base", "fixed", "base_link", "arm_base", (0, 0, 0.13), (0, 0, 0)))
+    out.append(link("link1"))
+    out.append(joint("slew", "revolute", "arm_base", "link1", (0, 0, 0), (0, 0, 0), (0, 0, 1), (-PI / 2, 0.5488, 60, 1.0)))
+    out.append(link("link2"))
+    out.append(joint("shoulder", "revolute", "link1", "link2", (0.08052, 0, 0), (PI / 2, 0, 0), (0, 0, 1), (0, 1.58665, 120, 1.0)))
+    out.append(link("link3"))
+    out.append(joint("elbow", "revolute", "link2", "link3", ELBOW, (0, 0, 0.139277274), (0, 0, 1), (0, 2.15294, 80, 1.0)))
+    out.append(link("link4"))
+    out.append(joint("wrist_pitch", "revolute", "link3", "link4", WRIST_PITCH, (0, 0, 0), (0, 0, 1), (-1.5, 1.5, 30, 1.0)))
+    out.append(link("link5"))
+    out.append(joint("wrist_yaw", "revolute", "link4", "link5", (0.035 * TOOL_AXIS[0], 0.035 * TOOL_AXIS[1], 0), (0, 0, TOOL_ANGLE), (0, 1, 0),
+                     (-1.2, 1.2, 0, 1.0)))
+    out.append(link("palm"))
+    out.append(joint("wrist_roll", "continuous", "link5", "palm", (0.035, 0, 0), (PI / 2, 0, PI / 2), (0, 0, 1)))
+    out.append("  <link name=\"tool\"/>\n")
+    out.append(joint("palm_to_tool", "fixed", "palm", "tool", (0, 0, 0.1485), (0, 0, 0)))
+    out.append(link("jaw_lower"))
+    out.append(joint("jaw", "revolute", "palm", "jaw_lower", (-0.04, 0, 0.045), (0, 0, 0), (0, -1, 0), (-0.05816, 1.337696, 10, 1.0)))
+    out.append(link("jaw_upper"))
+    out.append(joint("jaw_mimic", "revolute", "palm", "jaw_upper", (0.04, 0, 0.045), (0, 0, 0), (0, 1, 0),
+                     (-0.05816, 1.337696, 10, 1.0), mimic="jaw"))
+    out.append("</robot>\n")
+    with open(os.path.join(ROOT, "worlds", "robots", "arm6.urdf"), "w") as f:
         f.write("".join(out))
 
 # ---------------------------------------------------------------- the panel and its devices
@@ -310,6 +379,10 @@ def main():
     for name, mesh in links.items():
         mesh.write("arm5e_%s.obj" % name, "ARM5E link %s, in the link frame" % name)
     write_urdf(links)
+    arm6 = arm6_links(links)
+    for name in ("link3", "link4", "link5"):
+        arm6[name].write("arm6_%s.obj" % name, "6-DOF test arm link %s, in the link frame" % name)
+    write_arm6_urdf(arm6)
     panel().write("panel.obj", "panel board with valve boss and marker plates, in the panel frame")
     valve_handle().write("valve_handle.obj", "valve T-bar handle and stem, in the valve object frame")
     hotstab_connector().write("hotstab_connector.obj", "hot-stab connector, seated, in its object frame")
