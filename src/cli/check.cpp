@@ -114,7 +114,17 @@ void run(const CheckArgs& args) {
   // Bad input first: every trajectory is read (and the planner found) before anything is checked.
   std::vector<planning::Trajectory> trajectories;
   for (const auto& file : args.trajectories)
-    trajectories.push_back(planning::readTrajectory(file, world->arm, world->initialJaw(model::Task::Valve)));
+    trajectories.push_back(planning::readTrajectory(file, world->arm, world->restJaw()));
+  // A world for another arm may leave the task postures out: with trajectories to check, that
+  // task's items are skipped; without, it is the error that names the key the world must give.
+  std::vector<model::Task> tasks;
+  for (const auto task : {model::Task::Valve, model::Task::HotStab}) {
+    if (world->hasInitialPosture(task)) {
+      tasks.push_back(task);
+    } else if (trajectories.empty()) {
+      world->initialArmPosture(task);  // throws
+    }
+  }
   const planning::PlannerSpec planner = findPlanner(args.planner, defaultPlannerSet());
   const auto collision = std::make_shared<const planning::CollisionModel>(world);
   const planning::Scene scene(collision, planning::ScenePose::fromWorld(*world));
@@ -129,8 +139,11 @@ void run(const CheckArgs& args) {
                 item.junit.failed ? item.junit.failureMessage.c_str() : item.summary.c_str());
     items.push_back(item);
   };
-  for (const auto task : {model::Task::Valve, model::Task::HotStab}) timed([&] { return restPosture(scene, task); });
-  for (const auto task : {model::Task::Valve, model::Task::HotStab}) timed([&] { return approach(scene, task, planner, args); });
+  for (const auto task : {model::Task::Valve, model::Task::HotStab}) {
+    if (!world->hasInitialPosture(task)) std::printf("SKIP %s task: the world gives no tasks.%s.initial_posture\n", model::taskName(task), model::taskName(task));
+  }
+  for (const auto task : tasks) timed([&] { return restPosture(scene, task); });
+  for (const auto task : tasks) timed([&] { return approach(scene, task, planner, args); });
   // Trajectories count every contact, unless the user says they grasp a task's object.
   planning::Scene trajectoryScene = scene;
   if (!args.grasp.empty()) trajectoryScene.allowGripperContact(planning::taskObjectBody(args.grasp == "valve" ? model::Task::Valve : model::Task::HotStab));

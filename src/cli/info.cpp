@@ -139,10 +139,14 @@ void printTasks(const model::RobotModel& robot) {
     const core::Pose bMo = robot.bMo(task);
     std::printf("  %s: object at %s, initial posture", model::taskName(task), xyz(bMo.translation()).c_str());
     for (double v : robot.task(task).initialPosture) std::printf(" %.2f", v);
-    std::printf("\n");
+    // Another arm's world need not give it; IK then starts from the preferred posture.
+    const bool given = robot.hasInitialPosture(task);
+    std::printf("%s\n", given ? "" : (std::string(" not given (tasks.") + model::taskName(task) + ".initial_posture); IK from the preferred posture").c_str());
+    model::JointVector seed(robot.arm.dof());
+    for (int i = 0; i < robot.arm.dof(); ++i) seed[i] = robot.controller.preferredPosture[i];
+    if (given) seed = robot.initialArmPosture(task);
     for (const auto& wp : robot.task(task).waypoints) {
       const core::Vec3 p = robot.waypointInBase(task, wp.offset);
-      const model::JointVector seed = robot.initialArmPosture(task);
       const model::IkResult ik = robot.analyticIk
                                      ? model::solvePoseIk(robot.arm, core::poseFromRt(bMo.linear(), p), seed, &*robot.analyticIk)
                                      : model::solvePositionIkNumeric(robot.arm, p, seed[robot.arm.dof() - 1], seed);
@@ -162,7 +166,11 @@ void printTasks(const model::RobotModel& robot) {
 }
 
 void printReach(const model::RobotModel& robot) {
-  const model::ReachEnvelope r = model::reachEnvelope(robot.arm, 12);
+  // 12 points a joint for the ARM5E's 4 joints (20736 postures); as many as fit in that for more.
+  int grid = 2;
+  const auto postures = [&](int g) { return std::pow(static_cast<double>(g), robot.arm.dof()); };
+  while (grid < 12 && postures(grid + 1) <= 20736.0) ++grid;
+  const model::ReachEnvelope r = model::reachEnvelope(robot.arm, grid);
   std::printf("reach envelope (tip over a %d^%d grid of the joint limits):\n", r.gridPerJoint, robot.arm.dof());
   std::printf("  distance from the base origin %.3f to %.3f m; box %s to %s\n", r.minRadius, r.maxRadius, xyz(r.box.min()).c_str(),
               xyz(r.box.max()).c_str());

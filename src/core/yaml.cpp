@@ -232,7 +232,7 @@ void YamlMap::read(const std::string& key, Vec3& out, Bound bound) {
   out = Vec3(v[0], v[1], v[2]);
 }
 
-void YamlMap::readUniform(const std::string& key, std::vector<double>& out, std::size_t n, Bound bound) {
+void YamlMap::readUniform(const std::string& key, std::vector<double>& out, std::size_t n, Bound bound, const std::string& counted) {
   const YAML::Node& self = node_;
   const YAML::Node node = has(key) ? self[key] : YAML::Node(YAML::NodeType::Undefined);
   if (node && node.IsScalar()) {
@@ -249,7 +249,10 @@ void YamlMap::readUniform(const std::string& key, std::vector<double>& out, std:
   std::vector<double> v;
   read(key, v, bound);
   if (!has(key)) return;
-  if (v.size() != n) throw error(key, "expected " + std::to_string(n) + " numbers (or one for all), got " + std::to_string(v.size()));
+  if (v.size() != n) {
+    throw error(key, "expected " + std::to_string(n) + " numbers" + (counted.empty() ? "" : " (" + counted + ")") + " or one number for all, got " +
+                         std::to_string(v.size()));
+  }
   out = std::move(v);
 }
 

@@ -70,8 +70,10 @@ class YamlMap {
   template <class E>
   void readChoice(const std::string& key, E& out, const std::vector<std::pair<std::string, E>>& choices);
 
-  // A vector of exactly `n` numbers, or one number meaning all `n` equal.
-  void readUniform(const std::string& key, std::vector<double>& out, std::size_t n, Bound bound = Bound::any());
+  // A vector of exactly `n` numbers, or one number meaning all `n` equal; `counted` says in the
+  // wrong-length error what the n are ("one per arm joint: ...").
+  void readUniform(const std::string& key, std::vector<double>& out, std::size_t n, Bound bound = Bound::any(),
+                   const std::string& counted = "");
 
   // The raw node of a key (undefined when absent), marked as known: for lists of mappings,
   // which the caller reads entry by entry with YamlMaps of their own.

@@ -86,7 +86,7 @@ core::Pose toPose(const urdf::Pose& p) {
 void addGeometry(const urdf::GeometrySharedPtr& geometry, const urdf::Pose& origin, const std::filesystem::path& dir,
                  MeshPolicy policy, const std::string& linkName, std::vector<LinkGeometry>& out,
                  std::vector<std::string>& warnings, const std::string& urdfName) {
-  if (!geometry) return;
+  if (!geometry || policy == MeshPolicy::Skip) return;
   if (geometry->type != urdf::Geometry::MESH) {
     warnings.push_back("link " + linkName + ": only mesh geometry is used; a primitive was skipped");
     return;

@@ -56,8 +56,9 @@ struct Link {
   std::vector<LinkGeometry> collisions;
 };
 
-// What to do when a link's mesh file is missing or unreadable.
-enum class MeshPolicy { Require, Warn };
+// What to do when a link's mesh file is missing or unreadable; Skip reads no mesh at all (the
+// chain, limits and inertials only: the world loader sizes its per-joint keys with it).
+enum class MeshPolicy { Require, Warn, Skip };
 
 struct ArmModel {
   std::string name;

@@ -51,8 +51,14 @@ struct RobotModel {
   core::Pose bMo(Task t) const { return wMb().inverse() * panel.wMp * pMo(t); }
   // A task waypoint in the arm base frame: the drawn object frame moved along its z axis.
   core::Vec3 waypointInBase(Task t, double offset) const { return bMo(t) * core::Vec3(0.0, 0.0, offset); }
+  // A world for another arm than the built-in ARM5E need not give the task postures: the two
+  // below then throw core::InputError naming the key the world must give (exit 2 for a command).
+  bool hasInitialPosture(Task t) const { return !task(t).initialPosture.empty(); }
   JointVector initialArmPosture(Task t) const;  // the first dof() values of the initial posture
   double initialJaw(Task t) const;              // the value after them
+  // The jaw for what has no task: the valve task's initial jaw when given, else 0 (closed) moved
+  // inside the gripper joint's limits.
+  double restJaw() const;
   const MarkerSpec* marker(const std::string& name) const;  // null when there is none
 };
 

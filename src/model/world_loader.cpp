@@ -5,6 +5,7 @@
 #include <map>
 
 #include "core/yaml.hpp"
+#include "model/arm_defaults.hpp"
 #include "model/world.hpp"
 
 namespace panelsim::model {
@@ -217,22 +218,59 @@ void readPerturbation(YamlMap m, PerturbationSpec& p) {
   m.finish();
 }
 
-void readArm(YamlMap m, ArmSpec& a, Locations& where) {
+// Runs a load step, re-locating its error at the world key that named the file.
+template <class F>
+auto located(const Locations& where, const std::string& key, F&& step) {
+  try {
+    return step();
+  } catch (const core::InputError& e) {
+    const auto it = where.find(key);
+    if (it == where.end()) throw;
+    throw core::InputError(it->second, key, e.what());
+  }
+}
+
+bool sameFile(const std::filesystem::path& a, const std::filesystem::path& b) {
+  std::error_code error;
+  const bool same = std::filesystem::equivalent(a, b, error);
+  return !error && same;
+}
+
+// A list of one number per arm joint; `counted` says where the count comes from.
+void readPerJoint(YamlMap& m, const std::string& key, std::vector<double>& out, std::size_t n, const std::string& counted) {
+  m.read(key, out, Bound::positive());
+  if (m.has(key) && out.size() != n) {
+    throw m.error(key, "expected " + std::to_string(n) + " numbers (" + counted + "), got " + std::to_string(out.size()));
+  }
+}
+
+// The arm section. Its per-joint keys are sized to the arm the file names: the URDF's chain is
+// read here (without meshes) so that their defaults and errors know its joint count.
+void readArm(YamlMap m, WorldSpec& w, Locations& where) {
+  ArmSpec& a = w.arm;
+  const ArmSpec builtIn = a;
   where["arm.urdf"] = m.location("urdf");
   m.readPath("urdf", a.urdf);
   m.read("base_link", a.baseLink);
   m.read("tip_link", a.tipLink);
+  if (!sameFile(a.urdf, builtIn.urdf) || a.baseLink != builtIn.baseLink || a.tipLink != builtIn.tipLink) forgetBuiltInArm(w);
+  const ArmModel chain = located(where, "arm.urdf", [&] { return loadArmModel(a.urdf, a.baseLink, a.tipLink, MeshPolicy::Skip); });
+  const std::size_t n = chain.dof();
+  const std::string counted = "one per arm joint: " + jointCountSource(chain);
   m.read("mount", a.aMb);
   for (const char* key : {"torque_limit", "torque_constant"}) where[m.keyPath(key)] = m.location(key);
-  m.read("torque_limit", a.torqueLimit, Bound::positive());
-  m.read("torque_constant", a.torqueConstant, Bound::positive());
+  if (a.torqueLimit.empty()) a.torqueLimit = defaultTorqueLimits(chain);
+  readPerJoint(m, "torque_limit", a.torqueLimit, n, counted);
+  if (a.torqueConstant.empty()) a.torqueConstant = defaultTorqueConstants(a.torqueLimit);
+  readPerJoint(m, "torque_constant", a.torqueConstant, n, counted);
   m.read("jaw_torque_limit", a.jawTorqueLimit, Bound::positive());
   where[m.keyPath("jaw_open")] = m.location("jaw_open");
   m.read("jaw_open", a.jawOpenAngle, Bound::positive());
+  completeArmDefaults(w, chain);  // the encoders' offsets and drifts, the preferred posture
   YamlMap e = m.map("encoders");
   for (const char* key : {"offset", "drift"}) {
     where[e.keyPath(key)] = e.location(key);
-    e.readUniform(key, key == std::string("offset") ? a.encoders.offset : a.encoders.drift, a.encoders.offset.size());
+    e.readUniform(key, key == std::string("offset") ? a.encoders.offset : a.encoders.drift, n, Bound::any(), counted);
   }
   e.read("noise", a.encoders.noise, Bound::nonNegative());
   e.read("resolution", a.encoders.resolution, Bound::nonNegative());
@@ -445,7 +483,7 @@ void readRoot(YamlMap root, WorldSpec& w, DeviationSpec& deviations, Locations& 
                              "a wrench cannot move a fixed vehicle: set vehicle.mode: docked, or perturbation.kind: displacement");
   }
   root.readChoice<SensorsMode>("sensors", w.sensors, {{"realistic", SensorsMode::Realistic}, {"ideal", SensorsMode::Ideal}});
-  readArm(root.map("arm"), w.arm, where);
+  readArm(root.map("arm"), w, where);
   if (w.sensors == SensorsMode::Ideal) {
     YamlMap encoders = root.map("arm").map("encoders");
     for (const char* key : {"noise", "resolution", "current_noise"}) {
@@ -516,16 +554,18 @@ void checkAgainstArm(const WorldSpec& w, const ArmModel& arm, const Locations& w
     }
   };
   const std::size_t n = arm.dof();
-  sized("arm.torque_limit", w.arm.torqueLimit, n, "one per arm joint");
-  sized("arm.torque_constant", w.arm.torqueConstant, n, "one per arm joint");
-  sized("arm.encoders.offset", w.arm.encoders.offset, n, "one per arm joint");
-  sized("arm.encoders.drift", w.arm.encoders.drift, n, "one per arm joint");
-  sized("controller.preferred_posture", w.controller.preferredPosture, n, "one per arm joint");
+  const std::string perJoint = "one per arm joint: " + jointCountSource(arm);
+  sized("arm.torque_limit", w.arm.torqueLimit, n, perJoint);
+  sized("arm.torque_constant", w.arm.torqueConstant, n, perJoint);
+  sized("arm.encoders.offset", w.arm.encoders.offset, n, perJoint);
+  sized("arm.encoders.drift", w.arm.encoders.drift, n, perJoint);
+  sized("controller.preferred_posture", w.controller.preferredPosture, n, perJoint);
   const std::size_t withJaw = n + (arm.gripperJoint >= 0 ? 1 : 0);
-  sized("tasks.valve.initial_posture", w.tasks.valve.initialPosture, withJaw, "the arm joints, then the jaw");
-  sized("tasks.hotstab.initial_posture", w.tasks.hotstab.initialPosture, withJaw, "the arm joints, then the jaw");
+  const std::string withJawWhat = "the arm joints (" + jointCountSource(arm) + ")" + (arm.gripperJoint >= 0 ? ", then the jaw" : "");
   for (const auto& [key, task] : {std::pair<std::string, const TaskSpec*>{"tasks.valve.initial_posture", &w.tasks.valve},
                                   {"tasks.hotstab.initial_posture", &w.tasks.hotstab}}) {
+    if (task->initialPosture.empty()) continue;  // not given: the commands that need it say so
+    sized(key, task->initialPosture, withJaw, withJawWhat);
     for (std::size_t i = 0; i < n; ++i) {
       const Joint& j = arm.armJoint(static_cast<int>(i));
       if (task->initialPosture[i] < j.lower - 1e-9 || task->initialPosture[i] > j.upper + 1e-9) {
@@ -547,17 +587,6 @@ void checkAgainstArm(const WorldSpec& w, const ArmModel& arm, const Locations& w
   }
 }
 
-// Runs a load step, re-locating its error at the world key that named the file.
-template <class F>
-auto located(const Locations& where, const std::string& key, F&& step) {
-  try {
-    return step();
-  } catch (const core::InputError& e) {
-    const auto it = where.find(key);
-    if (it == where.end()) throw;
-    throw core::InputError(it->second, key, e.what());
-  }
-}
 
 std::shared_ptr<const World> compile(WorldSpec nominal, DeviationSpec deviations, const Locations& where) {
   if (nominal.sensors == SensorsMode::Ideal) {
@@ -567,6 +596,7 @@ std::shared_ptr<const World> compile(WorldSpec nominal, DeviationSpec deviations
   }
   ArmModel designed =
       located(where, "arm.urdf", [&] { return loadArmModel(nominal.arm.urdf, nominal.arm.baseLink, nominal.arm.tipLink, MeshPolicy::Require); });
+  completeArmDefaults(nominal, designed);  // a spec built in code; a file's were sized when read
   checkAgainstArm(nominal, designed, where);
   SceneMeshes meshes;
   meshes.panel = located(where, "panel.mesh", [&] { return loadMesh(nominal.panel.mesh); });

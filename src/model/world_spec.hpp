@@ -165,8 +165,9 @@ struct PerturbationSpec {
 // a third of a count of noise for its transition noise and the linkages' play, and a Hall-effect
 // current sense with about 1% of its 5 A scale of noise. `sensors: ideal` makes all three zero.
 struct EncoderSpec {
-  std::vector<double> offset{0.0, 0.0, 0.0, 0.0};  // rad, per arm joint: miscalibration
-  std::vector<double> drift{0.0, 0.0, 0.0, 0.0};   // rad/s
+  // Per arm joint; empty: 0 for every joint (model/arm_defaults.hpp sizes it to the arm).
+  std::vector<double> offset;                      // rad: miscalibration
+  std::vector<double> drift;                       // rad/s
   double noise = 0.0005;                           // rad, standard deviation (0.03°)
   double resolution = 2.0 * 3.141592653589793 / 4096.0;  // rad per count (12 bits a turn; 0: none)
   // s: when the offset appears (0: from the start). Later than 0 models an arm that is calibrated
@@ -186,10 +187,11 @@ struct ArmSpec {
   // aMb: the arm base on the vehicle. The ARM5E hangs below the front of the hull, slew axis
   // vertical: its base z points down and its x backward (so the arm reaches forward).
   core::Pose aMb = core::makePose({0.6, 0.0, -0.55}, {0.0, 3.141592653589793, 0.0});
-  std::vector<double> torqueLimit{60.0, 120.0, 80.0, 15.0};  // N·m per arm joint (estimates)
-  // N·m/A: current = torque / constant. The wrist's 2 N·m/A makes turning the valve read about
-  // 0.4 A and its end stop 7.5 A (the 15 N·m limit): UJI's 1.0 A cut-off falls between them.
-  std::vector<double> torqueConstant{10.0, 10.0, 10.0, 2.0};
+  // Per arm joint, sized to the arm when empty (model/arm_defaults.hpp): torque limits from the
+  // URDF's efforts (the ARM5E's: 60, 120, 80, 15 N·m, estimates), constants (N·m/A: current =
+  // torque / constant) reading 7.5 A at the limit; the built-in ARM5E's are in defaultWorldSpec.
+  std::vector<double> torqueLimit;
+  std::vector<double> torqueConstant;
   double jawTorqueLimit = 10.0;                              // N·m
   // Jaw opening (rad) at gripper command 1; command 0 is 0 (jaws together). 31.5°, within the
   // driver's 0…45°: at the valve command (0.5) the 14 mm T-bar sits between the jaws with about
@@ -334,7 +336,7 @@ struct ControllerSpec {
   double damping = 0.02;           // of the pseudo-inverse
   double nullSpaceGain = 0.5;      // 1/s toward the preferred posture, in the servo's null space
   double limitMargin = 0.02;       // rad: the servo moves no joint further into a limit closer than this
-  std::vector<double> preferredPosture{0.0, 0.78, 0.78, 1.57};
+  std::vector<double> preferredPosture;  // per arm joint; empty: the middle of each joint's limits
   // Joint-space motions (a planned path, the next task's initial posture): P gain, and the rad
   // within which a path point counts as reached (the visual estimates scatter by ~0.01 rad).
   double jointGain = 2.0;          // 1/s
@@ -396,17 +398,15 @@ struct WaypointSpec {
 };
 
 struct TaskSpec {
-  std::vector<double> initialPosture;  // slew, shoulder, elbow, wrist, jaw
+  std::vector<double> initialPosture;  // the arm joints from base to tip, then the jaw; empty: not given
   std::vector<WaypointSpec> waypoints;
   double waypointOffset(const std::string& name) const;  // throws std::out_of_range
 };
 
 struct TasksSpec {
-  TaskSpec valve{{0.0, 1.0, 1.4, 0.0, 0.0}, {{"pre_manipulation", -0.07}, {"manipulation", 0.03}}};
-  // UJI's hot-stab posture has shoulder 0.4; at 0.4 this project's gripper marker (on the jaw
-  // plate) sits on the lower edge of the arm camera's frame, so the shoulder is raised to 0.55.
-  TaskSpec hotstab{{0.0, 0.55, 1.3, 0.0, 0.0},
-                   {{"pre_manipulation", -0.07}, {"manipulation", 0.08}, {"unplug", -0.11}, {"plug", 0.09}}};
+  // The initial postures belong to the arm: the built-in ARM5E's are in defaultWorldSpec.
+  TaskSpec valve{{}, {{"pre_manipulation", -0.07}, {"manipulation", 0.03}}};
+  TaskSpec hotstab{{}, {{"pre_manipulation", -0.07}, {"manipulation", 0.08}, {"unplug", -0.11}, {"plug", 0.09}}};
 };
 
 // How the referee (sim) judges a trial from the truth.
@@ -474,7 +474,13 @@ struct WorldSpec {
   PhysicsSpec physics;
 };
 
-// The built-in world with the project's meshes and URDF under `dataDir` (the source tree).
+// The built-in world with the project's meshes and URDF under `dataDir` (the source tree): the
+// ARM5E, with its motor constants, preferred posture, task postures and gripper marker.
 WorldSpec defaultWorldSpec(const std::filesystem::path& dataDir);
+// Drops what defaultWorldSpec states for the ARM5E alone (all but the torque limits, which its
+// URDF gives), for a world that names another arm: those keys then default for that arm
+// (model/arm_defaults.hpp), the task postures have none, and the gripper marker sits at the
+// tip link's frame until the world places it.
+void forgetBuiltInArm(WorldSpec& spec);
 
 }  // namespace panelsim::model

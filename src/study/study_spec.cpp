@@ -153,6 +153,9 @@ StudySpec loadStudy(const std::filesystem::path& file, const std::filesystem::pa
       }
     }
   }
+  // A world for another arm may leave the task postures out; a study of its tasks needs them.
+  const auto world = model::loadWorld(s.world, dataDir, baseline);
+  for (const model::Task task : s.tasks) world->robot->initialArmPosture(task);  // throws naming the key
   return s;
 }
 

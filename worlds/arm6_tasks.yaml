@@ -1,0 +1,14 @@
+# worlds/arm6.yaml with the task postures its arm needs for `run`, `plan` and `bench-planners`:
+# the ARM5E's (worlds/README.md) with the two extra wrist joints at 0, where this arm's tool is
+# where the ARM5E's is. 7 numbers each: slew, shoulder, elbow, wrist_pitch, wrist_yaw, wrist_roll,
+# then the jaw.
+name: arm6_tasks
+arm:
+  urdf: robots/arm6.urdf
+  base_link: arm_base
+  tip_link: tool
+markers:
+  gripper: {attached_to: jaw_upper, pose: {xyz: [0.0065, 0, 0.06], rpy: [0, 90deg, 0]}}
+tasks:
+  valve: {initial_posture: [0, 1.0, 1.4, 0, 0, 0, 0]}
+  hotstab: {initial_posture: [0, 0.55, 1.3, 0, 0, 0, 0]}
