@@ -136,3 +136,19 @@ TEST(BenchPlanners, ABadFamilyIsALocatedError) {
   EXPECT_EQ(both.status, 2) << both.output;
   EXPECT_NE(both.output.find("excludes"), std::string::npos) << both.output;
 }
+
+TEST(BenchPlanners, ASixJointArmIsBenchmarkedWithItsPosturesAndAsksForThemWithout) {
+  const std::string worlds = std::string(PANELSIM_SOURCE_DIR) + "/worlds/";
+  const auto dir = scratchDir("bench_planners_arm6");
+  std::filesystem::remove_all(dir / "out");
+  const auto set = writeFile(dir / "one.yaml", "planners:\n  RRTConnect: {}\n");
+  RunResult r = runPanelsim("bench-planners " + worlds + "arm6_tasks.yaml --hard-world " + worlds + "arm6_obstacle.yaml --planners " + set.string() +
+                            " --runs 1 --time 1 --out " + (dir / "out").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string csv = readFile(dir / "out" / "runs.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 5) << csv;
+  EXPECT_NE(readFile(dir / "out" / "summary.md").find("arm6_obstacle valve: initial → pre_manipulation"), std::string::npos);
+  r = runPanelsim("bench-planners " + worlds + "arm6.yaml --planners " + set.string() + " --runs 1 --out " + (dir / "none").string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("arm6.yaml: tasks.valve.initial_posture: missing: "), std::string::npos) << r.output;
+}

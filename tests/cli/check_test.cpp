@@ -126,3 +126,35 @@ TEST(Check, ATrajectoryPastTheSizeLimitIsRefusedBeforeItIsRead) {
   EXPECT_NE(r.output.find("panelsim: " + file.string() + ": is 2 GiB, more than the 64 MiB a trajectory file may have"), std::string::npos) << r.output;
   std::filesystem::remove(file);
 }
+
+namespace {
+const std::string kWorlds = std::string(PANELSIM_SOURCE_DIR) + "/worlds/";
+// The 6-DOF test arm folded as for the valve, then its wrist swept through its extra joints.
+const std::string kArm6Sweep =
+    "time,slew,shoulder,elbow,wrist_pitch,wrist_yaw,wrist_roll\n0,0,1,1.4,0,0,0\n2,0,1,1.4,0.4,-0.3,1.0\n4,-0.2,1.1,1.3,-0.3,0.3,-1.0\n";
+}  // namespace
+
+TEST(Check, ASixJointArmsTrajectoryIsCheckedWithoutTaskPostures) {
+  const auto dir = scratchDir("check_arm6");
+  const auto file = writeFile(dir / "sweep.csv", kArm6Sweep);
+  const RunResult r = runPanelsim("check " + kWorlds + "arm6.yaml --trajectory " + file.string());
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("SKIP valve task: the world gives no tasks.valve.initial_posture"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("SKIP hotstab task: the world gives no tasks.hotstab.initial_posture"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("PASS trajectory " + file.string()), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("check: 1 items, 0 with a collision"), std::string::npos) << r.output;
+}
+
+TEST(Check, TaskItemsNeedTheTaskPosturesAndSayWhichKey) {
+  const RunResult r = runPanelsim("check " + kWorlds + "arm6.yaml");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("panelsim: " + kWorlds + "arm6.yaml: tasks.valve.initial_posture: missing: this command needs the valve task's "
+                          "initial posture, which a world for this arm must give (7 numbers: the 6 moving joints from 'arm_base' to 'tool' in "),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(count(r.output, "\n"), 1) << "one line: " << r.output;
+  // With the postures given, every task item runs on the 6-DOF arm.
+  const RunResult given = runPanelsim("check " + kWorlds + "arm6_tasks.yaml");
+  EXPECT_EQ(given.status, 0) << given.output;
+  EXPECT_EQ(count(given.output, "PASS "), 4) << given.output;
+}

@@ -53,6 +53,7 @@ TEST_P(MalformedWorld, GivesALocatedErrorAndStatus2) {
 }
 
 const std::string kRoot = PANELSIM_SOURCE_DIR;
+const std::string kArm6 = "arm:\n  urdf: " + kRoot + "/worlds/robots/arm6.urdf\n  base_link: arm_base\n  tip_link: tool\n";
 
 INSTANTIATE_TEST_SUITE_P(
     Table, MalformedWorld,
@@ -122,7 +123,14 @@ INSTANTIATE_TEST_SUITE_P(
         BadWorld{"bad_sensors", "sensors: perfect\n", ":1: sensors: 'perfect' is not one of: realistic, ideal"},
         BadWorld{"deviation_zero_of_fixed", "deviations:\n  arm:\n    joints:\n      part4_base_to_end_effector: {zero: 0.1}\n",
                  ":4: deviations.arm.joints.part4_base_to_end_effector.zero: a fixed joint has no zero"},
-        BadWorld{"deviation_range", "deviations:\n  panel:\n    valve: {range: -2}\n", ":3: deviations.panel.valve.range: leaves the valve a range of"}),
+        BadWorld{"deviation_range", "deviations:\n  panel:\n    valve: {range: -2}\n", ":3: deviations.panel.valve.range: leaves the valve a range of"},
+        // Another arm: per-joint lists are counted against its URDF, at the key the file wrote.
+        BadWorld{"arm6_encoder_count", kArm6 + "  encoders:\n    offset: [0, 0, 0, 0]\n",
+                 ":6: arm.encoders.offset: expected 6 numbers (one per arm joint: 6 moving joints from 'arm_base' to 'tool' in "},
+        BadWorld{"arm6_torque_count", kArm6 + "  torque_constant: [10, 10, 10, 2]\n",
+                 ":5: arm.torque_constant: expected 6 numbers (one per arm joint: 6 moving joints from 'arm_base' to 'tool' in "},
+        BadWorld{"arm6_preferred_count", kArm6 + "controller:\n  preferred_posture: [0, 0.78, 0.78, 1.57]\n",
+                 ":6: controller.preferred_posture: expected 6 values (one per arm joint: 6 moving joints"}),
     [](const ::testing::TestParamInfo<BadWorld>& info) { return std::string(info.param.name); });
 
 TEST(Info, ABadSetIsLocatedAtItsOverride) {
@@ -153,4 +161,14 @@ TEST(Info, AMissingWorldFileIsBadInput) {
   const RunResult r = runPanelsim("info /nonexistent/world.yaml");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("panelsim: /nonexistent/world.yaml: no such file"), std::string::npos) << r.output;
+}
+
+TEST(Info, ASixJointArmWithoutTaskPosturesIsDescribed) {
+  const RunResult r = runPanelsim("info " + kRoot + "/worlds/arm6.yaml");
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* text : {"chain arm_base → tool: 6 joints, gripper jaw; analytic IK: no (numeric only)", "wrist_yaw", "wrist_roll",
+                           "initial posture not given (tasks.valve.initial_posture); IK from the preferred posture",
+                           "gripper         on jaw_upper", "reach envelope (tip over a 5^6 grid"}) {
+    EXPECT_NE(r.output.find(text), std::string::npos) << text << "\n" << r.output;
+  }
 }

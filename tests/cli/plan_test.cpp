@@ -50,3 +50,22 @@ TEST(Plan, AnUnreachableWaypointFailsTheTask) {
   EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_NE(r.output.find("out of reach"), std::string::npos) << r.output;
 }
+
+TEST(Plan, ASixJointArmPlansWithItsPosturesAndAsksForThemWithout) {
+  const std::string worlds = std::string(PANELSIM_SOURCE_DIR) + "/worlds/";
+  const auto csv = scratchDir("plan_arm6") / "approach.csv";
+  RunResult r = runPanelsim("plan " + worlds + "arm6_tasks.yaml --task valve --waypoint pre_manipulation --out " + csv.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("verified continuously"), std::string::npos) << r.output;
+  std::ifstream in(csv);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header, "time,slew,shoulder,elbow,wrist_pitch,wrist_yaw,wrist_roll,jaw");
+  // The planned path passes check on the world without postures.
+  r = runPanelsim("check " + worlds + "arm6.yaml --trajectory " + csv.string());
+  EXPECT_EQ(r.status, 0) << r.output;
+  r = runPanelsim("plan " + worlds + "arm6.yaml --task hotstab --waypoint pre_manipulation");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("arm6.yaml: tasks.hotstab.initial_posture: missing: "), std::string::npos) << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one line: " << r.output;
+}

@@ -175,6 +175,8 @@ TEST(Run, BadInputIsExitTwoWithOneLocatedLine) {
       {"run --task valve --seed abc", {"--seed", "abc"}},
       {"run --task valve --seed -1", {"--seed", "-1"}},
       {"run --task valve --seed 18446744073709551616", {"--seed", "18446744073709551616"}},
+      // Another arm's world without the task's posture: the key it must give.
+      {"run " + std::string(PANELSIM_SOURCE_DIR) + "/worlds/arm6.yaml --task hotstab", {"arm6.yaml: tasks.hotstab.initial_posture: missing: "}},
   };
   for (const Case& c : cases) {
     const RunResult r = runPanelsim(c.arguments + out);

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "core/error.hpp"
 #include "model/ik.hpp"
 #include "model/kinematics.hpp"
@@ -80,4 +82,106 @@ TEST(World, SensorsAreRealisticByDefaultAndIdealOnRequest) {
   EXPECT_EQ(ideal->spec.arm.encoders.resolution, 0.0);
   EXPECT_EQ(ideal->spec.arm.encoders.currentNoise, 0.0);
   EXPECT_NEAR(ideal->spec.arm.encoders.offset[0], M_PI / 180.0, 1e-15);
+}
+
+namespace {
+// A world for the 6-DOF test arm written to a scratch folder, naming the arm by its full path.
+std::filesystem::path arm6World(const std::string& name, const std::string& extra) {
+  const auto dir = std::filesystem::temp_directory_path() / "panelsim_model_arm6";
+  std::filesystem::create_directories(dir);
+  const auto file = dir / (name + ".yaml");
+  std::ofstream(file) << "arm:\n  urdf: " << (test::sourceDir() / "worlds" / "robots" / "arm6.urdf").string()
+                      << "\n  base_link: arm_base\n  tip_link: tool\n"
+                      << extra;
+  return file;
+}
+std::string loadError(const std::filesystem::path& file, const std::vector<model::Override>& overrides = {}) {
+  try {
+    model::loadWorld(file, test::sourceDir(), overrides);
+  } catch (const core::InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+}  // namespace
+
+TEST(World, TheArm5eKeepsItsOwnPerJointValues) {
+  const auto w = load("tank.yaml");
+  EXPECT_EQ(w->spec.arm.torqueLimit, (std::vector<double>{60.0, 120.0, 80.0, 15.0}));
+  EXPECT_EQ(w->spec.arm.torqueConstant, (std::vector<double>{10.0, 10.0, 10.0, 2.0}));
+  EXPECT_EQ(w->spec.arm.encoders.offset, std::vector<double>(4, 0.0));
+  EXPECT_EQ(w->robot->controller.preferredPosture, (std::vector<double>{0.0, 0.78, 0.78, 1.57}));
+  EXPECT_EQ(w->robot->task(model::Task::Valve).initialPosture, (std::vector<double>{0.0, 1.0, 1.4, 0.0, 0.0}));
+  EXPECT_EQ(w->robot->marker("gripper")->attachedTo, "part4_jaw2");
+}
+
+TEST(World, ASixJointArmLoadsWithDefaultsSizedToIt) {
+  const auto w = load("arm6.yaml");
+  // The truth, the robot's model and every per-joint value follow the URDF's 6 joints.
+  EXPECT_EQ(w->arm.dof(), 6);
+  EXPECT_EQ(w->robot->arm.dof(), 6);
+  EXPECT_FALSE(w->robot->analyticIk.has_value());
+  EXPECT_EQ(w->arm.joints[w->arm.gripperJoint].name, "jaw");
+  EXPECT_EQ(w->spec.arm.torqueLimit.size(), 6u);
+  EXPECT_EQ(w->spec.arm.torqueLimit[2], 80.0);
+  EXPECT_NEAR(w->spec.arm.torqueConstant[2], 80.0 / 7.5, 1e-12);  // not the ARM5E's 10
+  EXPECT_EQ(w->spec.arm.encoders.offset, std::vector<double>(6, 0.0));
+  EXPECT_EQ(w->robot->controller.preferredPosture.size(), 6u);
+  EXPECT_EQ(w->robot->marker("gripper")->attachedTo, "jaw_upper");
+  // No task postures: the world loads, and what needs one names the key.
+  EXPECT_FALSE(w->robot->hasInitialPosture(model::Task::Valve));
+  try {
+    w->robot->initialArmPosture(model::Task::HotStab);
+    ADD_FAILURE() << "no error";
+  } catch (const core::InputError& e) {
+    EXPECT_EQ(e.keyPath(), "tasks.hotstab.initial_posture");
+    EXPECT_NE(std::string(e.what()).find("(7 numbers: the 6 moving joints from 'arm_base' to 'tool' in "), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(w->robot->restJaw(), 0.0);
+  const auto tasks = load("arm6_tasks.yaml");
+  EXPECT_EQ(tasks->initialArmPosture(model::Task::Valve).size(), 6);
+  EXPECT_EQ(tasks->robot->initialJaw(model::Task::Valve), 0.0);
+}
+
+TEST(World, OneNumberIsEveryJointOfTheLoadedArm) {
+  const auto w = model::loadWorld(arm6World("broadcast", "  encoders: {offset: 0.01, drift: 0}\n"), test::sourceDir());
+  EXPECT_EQ(w->spec.arm.encoders.offset, std::vector<double>(6, 0.01));
+  EXPECT_EQ(w->spec.arm.encoders.drift, std::vector<double>(6, 0.0));
+  // One element of a list the file does not write (a study factor), on the arm's sixth joint.
+  const auto one = load("arm6.yaml", {{"arm.encoders.offset.5", "0.02"}});
+  EXPECT_EQ(one->spec.arm.encoders.offset, (std::vector<double>{0, 0, 0, 0, 0, 0.02}));
+  // A list of six is six values.
+  const auto six = model::loadWorld(arm6World("six", "  torque_limit: [1, 2, 3, 4, 5, 6]\n"), test::sourceDir());
+  EXPECT_EQ(six->spec.arm.torqueLimit, (std::vector<double>{1, 2, 3, 4, 5, 6}));
+}
+
+TEST(World, AListOfTheWrongLengthNamesItsKeyAndTheJointCount) {
+  const auto encoders = arm6World("four_offsets", "  encoders:\n    offset: [0, 0, 0, 0]\n");
+  std::string e = loadError(encoders);
+  EXPECT_NE(e.find(encoders.string() + ":6: arm.encoders.offset: expected 6 numbers (one per arm joint: 6 moving joints from 'arm_base' to "
+                                       "'tool' in "),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("arm6.urdf) or one number for all, got 4"), std::string::npos) << e;
+  const auto torque = arm6World("four_torques", "  torque_limit: [60, 120, 80, 15]\n");
+  e = loadError(torque);
+  EXPECT_NE(e.find(torque.string() + ":5: arm.torque_limit: expected 6 numbers (one per arm joint: 6 moving joints"), std::string::npos) << e;
+  const auto posture = arm6World("short_posture", "tasks:\n  valve:\n    initial_posture: [0, 1.0, 1.4, 0, 0]\n");
+  e = loadError(posture);
+  EXPECT_NE(e.find(posture.string() + ":7: tasks.valve.initial_posture: expected 7 values (the arm joints (6 moving joints"), std::string::npos) << e;
+  EXPECT_NE(e.find(", then the jaw), got 5"), std::string::npos) << e;
+  // The ARM5E's worlds count 4.
+  e = loadError(test::sourceDir() / "worlds" / "tank.yaml", {{"arm.torque_constant", "[1, 2, 3, 4, 5, 6]"}});
+  EXPECT_NE(e.find("arm.torque_constant: expected 4 numbers (one per arm joint: 4 moving joints from 'kinematic_base' to 'end_effector'"),
+            std::string::npos)
+      << e;
+}
+
+TEST(World, TheSixJointArmsDeviationsReachOnlyTheTruth) {
+  const auto w = load("arm6_tasks.yaml", {{"deviations.arm.joints.wrist_yaw.origin.xyz.0", "0.004"}});
+  const int j = w->arm.jointIndex("wrist_yaw");
+  // As built = as designed · deviation, in the designed joint frame.
+  const core::Vec3 d = (w->robot->arm.joints[j].origin.inverse() * w->arm.joints[j].origin).translation();
+  EXPECT_LT((d - core::Vec3(0.004, 0.0, 0.0)).norm(), 1e-12);
+  EXPECT_EQ(w->spec.arm.torqueLimit.size(), 6u);
 }
