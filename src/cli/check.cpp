@@ -1,7 +1,8 @@
 // panelsim check [WORLD] [--trajectory FILE.csv]... [--junit FILE.xml]: collision checks for CI.
 // Checks each task's rest posture, each task's planned approach (initial → pre-manipulation →
 // manipulation) and every given joint trajectory against the world as its file states it, and
-// reports each item's first collision. Exit 1 on any collision, 0 on none, 2 on bad input.
+// reports each item's first collision. Exit 1 on any collision, 0 on none, 2 on bad input. A world
+// for another arm may give no task postures: with trajectories, that task's items are skipped.
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -167,7 +168,9 @@ void addCheckCommand(CLI::App& app) {
                                           "each task's planned approach, and every given joint trajectory (CSV: a time column and one\n"
                                           "column per joint named as in the URDF), interpolated so that no point of the arm moves more\n"
                                           "than 5 mm between checks, then checked continuously. Reports each item's first collision\n"
-                                          "(time, link pair, penetration depth). Exit 1 on any collision, 0 on none, 2 on bad input.");
+                                          "(time, link pair, penetration depth). Exit 1 on any collision, 0 on none, 2 on bad input.\n"
+                                          "A world that gives no task postures (another arm) has its task items skipped when\n"
+                                          "trajectories are given, and is an error naming the key when none are.");
   auto args = std::make_shared<CheckArgs>();
   cmd->add_option("world", args->world, "World file (YAML); default: worlds/tank.yaml");
   cmd->add_option("--trajectory", args->trajectories, "A joint trajectory to check (CSV); may be repeated");

@@ -63,6 +63,7 @@ TrialRun runTrial(const TrialSetup& setup, const std::filesystem::path& out, con
   const auto start = std::chrono::steady_clock::now();
   TrialRun run;
   run.world = model::loadWorld(setup.world, dataDir(), setup.overrides);
+  for (const model::Task task : setup.tasks) run.world->robot->initialArmPosture(task);  // another arm's world may lack it: the key
   std::filesystem::create_directories(out);
   trial::InterventionOptions options;
   options.timeLimit = setup.timeLimit;
