@@ -417,3 +417,13 @@ TEST(Intervention, TheSameSeedGivesTheSameTrial) {
 }
 
 }  // namespace
+
+// Another arm (issue 15): the 6-DOF test arm, its wrist roll given the ARM5E's motor
+// (worlds/arm6_tasks.yaml), turns the valve open and closed through every phase of the flow.
+TEST(Intervention, ASixJointArmOpensAndClosesTheValve) {
+  const auto world = loadWorld("arm6_tasks");
+  ASSERT_EQ(world->arm.dof(), 6);
+  const trial::Intervention r = run(world, kValve, 1);
+  EXPECT_TRUE(r.result.success()) << describe(r.result);
+  EXPECT_EQ(phaseNames(r.result, "valve"), kValvePhases);
+}
