@@ -85,3 +85,15 @@ TEST(Study, AnOutputFolderThatCannotBeMadeIsBadInput) {
   EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
   EXPECT_NE(r.output.find("/proc/panelsim_cannot_be_made"), std::string::npos) << r.output;
 }
+
+TEST(Study, AStudyOfAnotherArmsTaskNeedsItsPosture) {
+  const auto dir = scratchDir("study_arm6");
+  const auto study = writeFile(dir / "study.yaml", "world: " + std::string(PANELSIM_SOURCE_DIR) +
+                                                       "/worlds/arm6.yaml\ntasks: hotstab\ntrials: 2\nfactors:\n"
+                                                       "  arm.encoders.offset: {levels: [0, 1deg]}\n");
+  const RunResult r = runPanelsim("study " + study.string() + " --out " + (dir / "out").string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("arm6.yaml: tasks.hotstab.initial_posture: missing: "), std::string::npos) << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one line: " << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "trials.csv"));
+}
