@@ -48,11 +48,14 @@ struct WorldFile {
   DeviationSpec deviations;
 };
 
+class LoadCache;
+
 // Loads and validates a world file. Relative paths in it are relative to its folder; what it
 // leaves out comes from defaultWorldSpec(dataDir). Bad input throws core::InputError located at
-// the file, line and key path.
+// the file, line and key path. With `files`, the URDF and meshes come from it when it holds them
+// and go into it when it does not (model/load_cache.hpp: how the study runner parses them once).
 std::shared_ptr<const World> loadWorld(const std::filesystem::path& file, const std::filesystem::path& dataDir,
-                                       const std::vector<Override>& overrides = {});
+                                       const std::vector<Override>& overrides = {}, LoadCache* files = nullptr);
 // The same, from a spec already read (for tests and tools that build worlds in code).
 std::shared_ptr<const World> compileWorld(WorldSpec nominal, DeviationSpec deviations = {});
 

@@ -6,6 +6,7 @@
 
 #include "core/yaml.hpp"
 #include "model/arm_defaults.hpp"
+#include "model/load_cache.hpp"
 #include "model/world.hpp"
 
 namespace panelsim::model {
@@ -588,25 +589,25 @@ void checkAgainstArm(const WorldSpec& w, const ArmModel& arm, const Locations& w
 }
 
 
-std::shared_ptr<const World> compile(WorldSpec nominal, DeviationSpec deviations, const Locations& where) {
+std::shared_ptr<const World> compile(WorldSpec nominal, DeviationSpec deviations, const Locations& where, LoadCache& files) {
   if (nominal.sensors == SensorsMode::Ideal) {
     nominal.arm.encoders.noise = 0.0;
     nominal.arm.encoders.resolution = 0.0;
     nominal.arm.encoders.currentNoise = 0.0;
   }
   ArmModel designed =
-      located(where, "arm.urdf", [&] { return loadArmModel(nominal.arm.urdf, nominal.arm.baseLink, nominal.arm.tipLink, MeshPolicy::Require); });
+      located(where, "arm.urdf", [&] { return files.arm(nominal.arm.urdf, nominal.arm.baseLink, nominal.arm.tipLink, MeshPolicy::Require); });
   completeArmDefaults(nominal, designed);  // a spec built in code; a file's were sized when read
   checkAgainstArm(nominal, designed, where);
   SceneMeshes meshes;
-  meshes.panel = located(where, "panel.mesh", [&] { return loadMesh(nominal.panel.mesh); });
-  meshes.valve = located(where, "panel.valve.mesh", [&] { return loadMesh(nominal.panel.valve.mesh); });
-  meshes.connector = located(where, "panel.hotstab.connector_mesh", [&] { return loadMesh(nominal.panel.hotstab.connectorMesh); });
-  meshes.socket = located(where, "panel.hotstab.socket_mesh", [&] { return loadMesh(nominal.panel.hotstab.socketMesh); });
-  meshes.vehicle = located(where, "vehicle.mesh", [&] { return loadMesh(nominal.vehicle.mesh); });
+  meshes.panel = located(where, "panel.mesh", [&] { return files.mesh(nominal.panel.mesh); });
+  meshes.valve = located(where, "panel.valve.mesh", [&] { return files.mesh(nominal.panel.valve.mesh); });
+  meshes.connector = located(where, "panel.hotstab.connector_mesh", [&] { return files.mesh(nominal.panel.hotstab.connectorMesh); });
+  meshes.socket = located(where, "panel.hotstab.socket_mesh", [&] { return files.mesh(nominal.panel.hotstab.socketMesh); });
+  meshes.vehicle = located(where, "vehicle.mesh", [&] { return files.mesh(nominal.vehicle.mesh); });
   for (std::size_t i = 0; i < nominal.panel.obstacles.size(); ++i) {
     const std::string key = "panel.obstacles." + std::to_string(i) + ".mesh";
-    meshes.obstacles.push_back(located(where, key, [&] { return loadMesh(nominal.panel.obstacles[i].mesh); }));
+    meshes.obstacles.push_back(located(where, key, [&] { return files.mesh(nominal.panel.obstacles[i].mesh); }));
   }
   auto world = std::make_shared<World>();
   world->spec = applyDeviations(nominal, deviations);
@@ -633,19 +634,21 @@ WorldFile readWorldFile(const std::filesystem::path& file, const std::filesystem
 }
 
 std::shared_ptr<const World> loadWorld(const std::filesystem::path& file, const std::filesystem::path& dataDir,
-                                       const std::vector<Override>& overrides) {
+                                       const std::vector<Override>& overrides, LoadCache* files) {
+  LoadCache once;  // this world's alone
   WorldSpec w = defaultWorldSpec(dataDir);
   w.source = file;
   DeviationSpec deviations;
   Locations where;
   return overridden(overrides, [&] {
     readRoot(openWithOverrides(file, overrides), w, deviations, where);
-    return compile(std::move(w), std::move(deviations), where);
+    return compile(std::move(w), std::move(deviations), where, files ? *files : once);
   });
 }
 
 std::shared_ptr<const World> compileWorld(WorldSpec nominal, DeviationSpec deviations) {
-  return compile(std::move(nominal), std::move(deviations), {});
+  LoadCache once;
+  return compile(std::move(nominal), std::move(deviations), {}, once);
 }
 
 }  // namespace panelsim::model

@@ -13,6 +13,7 @@
 #include <set>
 
 #include "core/child_process.hpp"
+#include "model/load_cache.hpp"
 #include "study/merge.hpp"
 #include "study/sampling.hpp"
 #include "study/study_meta.hpp"
@@ -32,13 +33,14 @@ struct Child {
   Clock::time_point started;
 };
 
-// The child's whole life: load the world with this trial's factors, run it, write one CSV row.
+// The child's whole life: load the world with this trial's factors (its files from the parent's
+// cache), run it, write one CSV row.
 [[noreturn]] void runChild(const StudySpec& spec, std::uint64_t index, const Sample& sample, const std::filesystem::path& dataDir,
-                           const TrialFunction& trial, int pipe) {
+                           model::LoadCache& files, const TrialFunction& trial, int pipe) {
   const std::uint64_t seed = trialSeed(spec.seed, index);
   TrialRow row;
   try {
-    const auto world = model::loadWorld(spec.world, dataDir, sample.overrides);
+    const auto world = model::loadWorld(spec.world, dataDir, sample.overrides, &files);
     row = rowFromResult(index, seed, sample.values, trial(world, spec.tasks, seed, spec.timeLimit));
   } catch (const std::exception& e) {
     row.index = index;
@@ -186,6 +188,16 @@ RunSummary runTrials(const StudySpec& spec, const std::vector<std::uint64_t>& pe
   // Each trial's factors are drawn here, before the fork, so that a crashed trial's row has them.
   std::vector<Sample> samples;
   for (const std::uint64_t i : pending) samples.push_back(sample(i));
+  // The base world's URDF and meshes are parsed here, once, and every child inherits them
+  // (model/load_cache.hpp). A base world that does not load leaves the cache empty: each trial
+  // then meets the error itself and records it, as it always has.
+  model::LoadCache files;
+  if (!pending.empty()) {
+    try {
+      model::loadWorld(spec.world, dataDir, {}, &files);
+    } catch (const std::exception&) {
+    }
+  }
   std::size_t next = 0;
   std::vector<Child> running;
   std::fflush(nullptr);  // nothing buffered may be written twice by the children
@@ -198,7 +210,7 @@ RunSummary runTrials(const StudySpec& spec, const std::vector<std::uint64_t>& pe
       if (pid == 0) {
         ::close(fds[0]);
         ::close(fd);
-        runChild(spec, pending[next], samples[next], dataDir, trial, fds[1]);
+        runChild(spec, pending[next], samples[next], dataDir, files, trial, fds[1]);
       }
       ::close(fds[1]);
       running.push_back({pid, fds[0], pending[next], samples[next], "", Clock::now()});

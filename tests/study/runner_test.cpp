@@ -8,12 +8,14 @@
 #include <chrono>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <thread>
 
 #include "study/merge.hpp"
 #include "study/sampling.hpp"
 #include "study/study_support.hpp"
 #include "study/summary.hpp"
+#include "study/trial_row.hpp"
 
 using namespace panelsim;
 
@@ -121,6 +123,63 @@ TEST(Runner, ResumeAfterKillLosesAndDuplicatesNothing) {
   const auto reference = spec.file.parent_path() / "reference";
   study::runStudy(spec, options(reference, 2), test::sourceDir(), test::standInTrial);
   EXPECT_EQ(withoutWallTime(study::sortedRows(csv)), withoutWallTime(study::sortedRows(reference / "trials.csv")));
+}
+
+namespace {
+
+// A trial whose numbers are the world's arm and meshes: the sum of every as-built joint origin,
+// link collision vertex and panel vertex, so a trial handed another trial's files shows it.
+trial::TrialResult fingerprintTrial(std::shared_ptr<const model::World> w, const std::vector<model::Task>& t, std::uint64_t seed, double limit) {
+  trial::TrialResult r = test::standInTrial(w, t, seed, limit);
+  double sum = 0.0;
+  for (const model::Joint& j : w->arm.joints) sum += j.origin.translation().sum();
+  for (const model::Link& l : w->arm.links)
+    for (const model::LinkGeometry& g : l.collisions)
+      for (const core::Vec3& v : g.mesh.vertices) sum += v.sum();
+  for (const core::Vec3& v : w->panelMesh.vertices) sum += v.sum();
+  r.simulatedTime = sum;
+  return r;
+}
+
+}  // namespace
+
+// The runner parses the base world's URDF and meshes once, before it forks (model/load_cache.hpp):
+// trials whose factors name another URDF, another mesh scale or an as-built joint must still get
+// exactly the world each would load on its own.
+TEST(Runner, EachTrialGetsItsOwnFilesFromTheParentsCache) {
+  const auto dir = test::freshDir("own_files");
+  std::filesystem::create_directories(dir / "robots");
+  std::ifstream in(test::sourceDir() / "worlds" / "robots" / "arm5e.urdf");
+  std::string urdf((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (std::size_t at; (at = urdf.find("../../meshes/")) != std::string::npos;) urdf.replace(at, 13, (test::sourceDir() / "meshes").string() + "/");
+  const std::size_t elbow = urdf.find("0.438492");
+  ASSERT_NE(elbow, std::string::npos);
+  urdf.replace(elbow, 8, "0.468492");  // the upper arm 3 cm long
+  std::ofstream(dir / "robots" / "longer.urdf") << urdf;
+  const std::string panel = (test::sourceDir() / "meshes" / "panel.obj").string();
+  const study::StudySpec spec = study::loadStudy(
+      test::writeStudy(dir, "tasks: valve\ntrials: 8\nseed: 5\nfactors:\n"
+                            "  arm.urdf: {levels: [" + (test::sourceDir() / "worlds" / "robots" / "arm5e.urdf").string() + ", " +
+                                (dir / "robots" / "longer.urdf").string() + "]}\n"
+                            "  deviations.arm.joints.Shoulder.origin.xyz.0: {levels: [0, 0.005]}\n"
+                            "  panel.mesh: {levels: ['{file: " + panel + ", scale: 1}', '{file: " + panel + ", scale: 1.2}']}\n"),
+      test::sourceDir());
+  const auto out = dir / "out";
+  study::runStudy(spec, options(out, 2), test::sourceDir(), fingerprintTrial);
+  const std::vector<std::string> rows = withoutWallTime(study::sortedRows(out / "trials.csv"));
+  ASSERT_EQ(rows.size(), 9u);
+  std::set<std::string> fingerprints;
+  for (std::uint64_t i = 0; i < 8; ++i) {
+    const study::Sample sample = study::sampleFactors(spec, i);
+    const std::uint64_t seed = study::trialSeed(spec.seed, i);
+    const auto alone = model::loadWorld(spec.world, test::sourceDir(), sample.overrides);  // no cache
+    const study::TrialRow row = study::rowFromResult(i, seed, sample.values, fingerprintTrial(alone, spec.tasks, seed, spec.timeLimit));
+    std::string line = study::formatRow(row);
+    line.pop_back();  // its newline
+    EXPECT_EQ(rows[i + 1], line.substr(0, line.rfind(','))) << "trial " << i;
+    fingerprints.insert(rows[i + 1].substr(rows[i + 1].rfind(',') + 1));
+  }
+  EXPECT_GE(fingerprints.size(), 4u) << "the factors must change the worlds for this test to mean anything";
 }
 
 TEST(Runner, RefusesToOverwriteOrToMixStudies) {
