@@ -340,9 +340,12 @@ SummaryFiles writeSummary(const std::filesystem::path& dir) {
     md << "| " << task << " | " << percent(r) << " | " << millimetres(r["ee_error_m"], "median") << " | " << millimetres(r["ee_error_m"], "p90")
        << " | " << millimetres(r["target_error_m"], "median") << " |\n";
   }
-  if (const json f = s["tasks"].value("hotstab", json::object()).value("insertion_force_n", json::object()); f.value("n", 0) > 0) {
-    md << "\nHot-stab insertion force, the socket's largest push back along its axis in each trial (N): median " << newtons(f, "median")
-       << ", p90 " << newtons(f, "p90") << ", max " << newtons(f, "max") << ".\n";
+  // The hot-stab's insertion forces, where the rows have them (studies written before they were do not).
+  const json insertionForce = s["tasks"].value("hotstab", json::object()).value("insertion_force_n", json::object());
+  const bool forces = insertionForce.value("n", 0) > 0;
+  if (forces) {
+    md << "\nHot-stab insertion force, the socket's largest push back along its axis in each trial (N): median " << newtons(insertionForce, "median")
+       << ", p90 " << newtons(insertionForce, "p90") << ", max " << newtons(insertionForce, "max") << ".\n";
   }
   std::string fixed;
   for (const auto& [key, dist] : meta.factors)
@@ -354,7 +357,6 @@ SummaryFiles writeSummary(const std::filesystem::path& dir) {
     if (dist == "fixed") continue;  // one level: the overall rates
     const json& factor = s["factors"][key];
     md << "\n## " << key << " (" << dist << ")\n\n| value | trials | success |";
-    const bool forces = s["tasks"].value("hotstab", json::object()).value("insertion_force_n", json::object()).value("n", 0) > 0;
     for (const std::string& task : trials.tasks) {
       md << " " << task << " | " << task << " ee error median | " << task << " target error median |";
       if (task == "hotstab" && forces) md << " hotstab insertion force median (N) |";
