@@ -62,8 +62,12 @@ file(GLOB PANELSIM_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*
 add_executable(panelsim ${PANELSIM_CLI_SOURCES})
 target_link_libraries(panelsim PRIVATE panelsim_study panelsim_replay nlohmann_json::nlohmann_json CLI11::CLI11)
 panelsim_warnings(panelsim)
-# The binary finds worlds/, meshes/ and planners/ relative to this folder when it is not told.
-target_compile_definitions(panelsim PRIVATE PANELSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+include(cmake/Package.cmake)  # libpanelsim.so and what `cmake --install` writes
+
+option(PANELSIM_BUILD_PYTHON "Build the Python module (pybind11) into build/python" ON)
+if(PANELSIM_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(PANELSIM_BUILD_TESTS)
   enable_testing()

@@ -8,14 +8,14 @@
 
 #include <CLI/CLI.hpp>
 
+#include "core/data_dir.hpp"
 #include "model/world.hpp"
 #include "study/runner.hpp"
 
 namespace panelsim::cli {
 
-// The folder holding worlds/, meshes/ and planners/: $PANELSIM_DATA_DIR, else the source tree
-// the binary was built from.
-std::filesystem::path dataDir();
+// The folder holding worlds/, meshes/ and planners/: the library's lookup (core/data_dir.hpp).
+using core::dataDir;
 
 // A world argument: a path as given, or, when empty, the default world worlds/tank.yaml.
 std::filesystem::path worldPath(const std::string& argument);
