@@ -64,11 +64,6 @@ target_link_libraries(panelsim PRIVATE panelsim_study panelsim_replay nlohmann_j
 panelsim_warnings(panelsim)
 include(cmake/Package.cmake)  # libpanelsim.so and what `cmake --install` writes
 
-option(PANELSIM_BUILD_PYTHON "Build the Python module (pybind11) into build/python" ON)
-if(PANELSIM_BUILD_PYTHON)
-  add_subdirectory(python)
-endif()
-
 if(PANELSIM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
@@ -79,4 +74,16 @@ endif()
 if(PANELSIM_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+
+# Not under sanitizers: Debian's python3 cannot load an instrumented module without preloading
+# the sanitizer's runtime.
+if(PANELSIM_SANITIZE)
+  set(python_default OFF)
+else()
+  set(python_default ON)
+endif()
+option(PANELSIM_BUILD_PYTHON "Build the Python module (pybind11) into build/python" ${python_default})
+if(PANELSIM_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()

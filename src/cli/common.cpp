@@ -4,7 +4,6 @@
 #include <limits>
 
 #include "core/error.hpp"
-#include "trial/intervention.hpp"
 
 namespace panelsim::cli {
 
@@ -65,14 +64,6 @@ CLI::Option* addSeedOption(CLI::App* command, std::uint64_t& seed, const std::st
       },
       "", "seed");
   return command->add_option("--seed", seed, description)->check(wholeNumber);
-}
-
-study::TrialFunction interventionTrial() {
-  return [](std::shared_ptr<const model::World> world, const std::vector<model::Task>& tasks, std::uint64_t seed, double limit) {
-    trial::InterventionOptions options;
-    options.timeLimit = limit;
-    return trial::runIntervention(std::move(world), tasks, seed, options).result;
-  };
 }
 
 }  // namespace panelsim::cli

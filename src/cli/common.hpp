@@ -10,7 +10,7 @@
 
 #include "core/data_dir.hpp"
 #include "model/world.hpp"
-#include "study/runner.hpp"
+#include "study/intervention_trial.hpp"
 
 namespace panelsim::cli {
 
@@ -41,6 +41,6 @@ std::vector<model::Task> tasksOf(const std::string& task);
 CLI::Option* addSeedOption(CLI::App* command, std::uint64_t& seed, const std::string& description);
 
 // The trial of `study` and `edge`: one intervention, as `panelsim run` does it.
-study::TrialFunction interventionTrial();
+using study::interventionTrial;
 
 }  // namespace panelsim::cli

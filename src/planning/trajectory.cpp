@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -31,6 +32,67 @@ std::string jointList(const model::ArmModel& arm) {
   return names;
 }
 
+// An error about one column (of the header, or of one sample).
+using ColumnError = std::function<core::InputError(const std::string& column, const std::string& why)>;
+
+// What each column is: -1 time, 0..dof-1 the arm joints, dof the gripper. Sets hasJaw.
+std::vector<int> columnRoles(const std::vector<std::string>& header, const model::ArmModel& arm, const ColumnError& error, bool& hasJaw) {
+  const int dof = arm.dof();
+  std::vector<int> role;
+  std::vector<bool> seen(dof + 2, false);
+  for (const auto& column : header) {
+    int r = -2;
+    if (column == "time") r = -1;
+    for (int i = 0; i < dof; ++i)
+      if (arm.armJoint(i).name == column) r = i;
+    if (arm.gripperJoint >= 0 && arm.joints[arm.gripperJoint].name == column) r = dof;
+    if (r == -2) {
+      const int j = arm.jointIndex(column);
+      if (j >= 0 && arm.joints[j].mimicOf >= 0) {
+        throw error(column, "follows " + arm.joints[arm.joints[j].mimicOf].name + " (a mimic joint): give that column instead");
+      }
+      if (j >= 0) throw error(column, "is a fixed joint of " + arm.source + ": not a column");
+      throw error(column, std::string(column.empty() ? "an empty column name" : "unknown joint") + " (the columns are time and " + jointList(arm) + ")");
+    }
+    if (seen[r + 1]) throw error(column, "appears twice");
+    seen[r + 1] = true;
+    role.push_back(r);
+  }
+  if (!seen[0]) throw error("time", "missing column (the columns are time and " + jointList(arm) + ")");
+  for (int i = 0; i < dof; ++i)
+    if (!seen[i + 1]) throw error(arm.armJoint(i).name, "missing column");
+  hasJaw = arm.gripperJoint >= 0 && seen[dof + 1];
+  return role;
+}
+
+// One sample, its values in the header's order (finite numbers): within the joints' limits, its
+// time after the last one's.
+void appendSample(Trajectory& t, const model::ArmModel& arm, const std::vector<int>& role, const std::vector<std::string>& header,
+                  const std::vector<double>& values, double jaw, const ColumnError& error) {
+  const int dof = arm.dof();
+  ArmState s{model::JointVector::Zero(dof), jaw};
+  double time = 0.0;
+  for (std::size_t c = 0; c < values.size(); ++c) {
+    const double v = values[c];
+    const int r = role[c];
+    if (r == -1) {
+      time = v;
+      continue;
+    }
+    const model::Joint& joint = r < dof ? arm.armJoint(r) : arm.joints[arm.gripperJoint];
+    if (v < joint.lower - 1e-9 || v > joint.upper + 1e-9) {
+      throw error(header[c], core::formatNumber(v) + " is past the joint's limits [" + core::formatNumber(joint.lower) + ", " +
+                                 core::formatNumber(joint.upper) + "]");
+    }
+    (r < dof ? s.q[r] : s.jaw) = v;
+  }
+  if (!t.time.empty() && time <= t.time.back()) {
+    throw error("time", "must increase from row to row (" + core::formatNumber(time) + " after " + core::formatNumber(t.time.back()) + ")");
+  }
+  t.time.push_back(time);
+  t.states.push_back(s);
+}
+
 }  // namespace
 
 Trajectory readTrajectory(const std::filesystem::path& file, const model::ArmModel& arm, double jaw) {
@@ -40,8 +102,6 @@ Trajectory readTrajectory(const std::filesystem::path& file, const model::ArmMod
   if (!in) throw core::InputError({name, 0}, "", "cannot open the trajectory file");
   Trajectory t;
   t.source = name;
-  const int dof = arm.dof();
-  // Column roles: -1 time, 0..dof-1 arm joints, dof the gripper.
   std::vector<int> role;
   std::vector<std::string> header;
   int headerLine = 0;
@@ -50,68 +110,50 @@ Trajectory readTrajectory(const std::filesystem::path& file, const model::ArmMod
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.find_first_not_of(" \t") == std::string::npos || line[line.find_first_not_of(" \t")] == '#') continue;
     const auto cells = splitCsv(line);
+    const ColumnError error = [&](const std::string& column, const std::string& why) { return core::InputError({name, lineNo}, column, why); };
     if (header.empty()) {
       header = cells;
       headerLine = lineNo;
-      std::vector<bool> seen(dof + 2, false);
-      for (const auto& column : header) {
-        const auto error = [&](const std::string& why) { return core::InputError({name, lineNo}, column, why); };
-        int r = -2;
-        if (column == "time") r = -1;
-        for (int i = 0; i < dof; ++i)
-          if (arm.armJoint(i).name == column) r = i;
-        if (arm.gripperJoint >= 0 && arm.joints[arm.gripperJoint].name == column) r = dof;
-        if (r == -2) {
-          const int j = arm.jointIndex(column);
-          if (j >= 0 && arm.joints[j].mimicOf >= 0) {
-            throw error("follows " + arm.joints[arm.joints[j].mimicOf].name + " (a mimic joint): give that column instead");
-          }
-          if (j >= 0) throw error("is a fixed joint of " + arm.source + ": not a column");
-          throw error(std::string(column.empty() ? "an empty column name" : "unknown joint") + " (the columns are time and " + jointList(arm) + ")");
-        }
-        if (seen[r + 1]) throw error("appears twice");
-        seen[r + 1] = true;
-        role.push_back(r);
-      }
-      if (!seen[0]) throw core::InputError({name, lineNo}, "time", "missing column (the columns are time and " + jointList(arm) + ")");
-      for (int i = 0; i < dof; ++i)
-        if (!seen[i + 1]) throw core::InputError({name, lineNo}, arm.armJoint(i).name, "missing column");
-      t.hasJaw = arm.gripperJoint >= 0 && seen[dof + 1];
+      role = columnRoles(header, arm, error, t.hasJaw);
       continue;
     }
     if (cells.size() != header.size()) {
       throw core::InputError({name, lineNo}, "", "expected " + std::to_string(header.size()) + " values, got " + std::to_string(cells.size()));
     }
-    ArmState s{model::JointVector::Zero(dof), jaw};
-    double time = 0.0;
+    std::vector<double> values;
     for (std::size_t c = 0; c < cells.size(); ++c) {
-      const auto error = [&](const std::string& why) { return core::InputError({name, lineNo}, header[c], why); };
       char* end = nullptr;
       const double v = std::strtod(cells[c].c_str(), &end);
-      if (cells[c].empty() || end != cells[c].c_str() + cells[c].size()) throw error("'" + cells[c] + "' is not a number");
-      if (!std::isfinite(v)) throw error("must be a finite number, got " + cells[c]);
-      const int r = role[c];
-      if (r == -1) {
-        time = v;
-        continue;
-      }
-      const model::Joint& joint = r < dof ? arm.armJoint(r) : arm.joints[arm.gripperJoint];
-      if (v < joint.lower - 1e-9 || v > joint.upper + 1e-9) {
-        throw error(core::formatNumber(v) + " is past the joint's limits [" + core::formatNumber(joint.lower) + ", " +
-                    core::formatNumber(joint.upper) + "]");
-      }
-      (r < dof ? s.q[r] : s.jaw) = v;
+      if (cells[c].empty() || end != cells[c].c_str() + cells[c].size()) throw error(header[c], "'" + cells[c] + "' is not a number");
+      if (!std::isfinite(v)) throw error(header[c], "must be a finite number, got " + cells[c]);
+      values.push_back(v);
     }
-    if (!t.time.empty() && time <= t.time.back()) {
-      throw core::InputError({name, lineNo}, "time", "must increase from row to row (" + core::formatNumber(time) + " after " +
-                                                         core::formatNumber(t.time.back()) + ")");
-    }
-    t.time.push_back(time);
-    t.states.push_back(s);
+    appendSample(t, arm, role, header, values, jaw, error);
     t.lines.push_back(lineNo);
   }
   if (header.empty()) throw core::InputError({name, 0}, "", "empty: expected a header line (time and " + jointList(arm) + ")");
   if (t.time.empty()) throw core::InputError({name, headerLine}, "", "no samples after the header");
+  return t;
+}
+
+Trajectory trajectoryFromSamples(const std::string& source, const model::ArmModel& arm, const std::vector<std::string>& columns,
+                                 const std::vector<std::vector<double>>& samples, double jaw) {
+  Trajectory t;
+  t.source = source;
+  const std::vector<int> role = columnRoles(
+      columns, arm, [&](const std::string& column, const std::string& why) { return core::InputError({}, source + " column " + column, why); }, t.hasJaw);
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    const std::string row = source + "[" + std::to_string(k) + "]";
+    const ColumnError error = [&](const std::string& column, const std::string& why) { return core::InputError({}, row + "." + column, why); };
+    if (samples[k].size() != columns.size()) {
+      throw core::InputError({}, row, "expected " + std::to_string(columns.size()) + " values, got " + std::to_string(samples[k].size()));
+    }
+    for (std::size_t c = 0; c < columns.size(); ++c)
+      if (!std::isfinite(samples[k][c])) throw error(columns[c], "must be a finite number, got " + core::formatNumber(samples[k][c]));
+    appendSample(t, arm, role, columns, samples[k], jaw, error);
+    t.lines.push_back(static_cast<int>(k));
+  }
+  if (t.time.empty()) throw core::InputError({}, source, "no samples");
   return t;
 }
 

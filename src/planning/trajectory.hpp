@@ -28,6 +28,12 @@ struct Trajectory {
 };
 
 Trajectory readTrajectory(const std::filesystem::path& file, const model::ArmModel& arm, double jaw);
+// The same checks on samples made in code (Python's check() on a numpy array): `columns` as a
+// file's header, one row of values per sample. An error names the sample and column instead of a
+// line: "trajectory[3].Shoulder: 2.1 is past the joint's limits [0, 1.58665]" (`lines` holds
+// the sample indices).
+Trajectory trajectoryFromSamples(const std::string& source, const model::ArmModel& arm, const std::vector<std::string>& columns,
+                                 const std::vector<std::vector<double>>& samples, double jaw);
 // Writes `time` and the arm joints (and the jaw when withJaw).
 void writeTrajectory(const std::filesystem::path& file, const model::ArmModel& arm, const std::vector<double>& time,
                      const std::vector<ArmState>& states, bool withJaw);

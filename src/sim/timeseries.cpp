@@ -4,7 +4,10 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <functional>
+#include <limits>
 #include <memory>
+#include <optional>
 #include <unordered_map>
 
 #include "core/error.hpp"
@@ -18,23 +21,64 @@ const char* graspName(model::GraspTarget g) {
   return g == model::GraspTarget::Valve ? "valve" : g == model::GraspTarget::HotStab ? "hotstab" : "none";
 }
 
-void printPose(FILE* f, const core::Pose& M) {
-  const Eigen::Quaterniond q(M.linear());
-  std::fprintf(f, ",%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f", M.translation().x(), M.translation().y(), M.translation().z(), q.x(), q.y(), q.z(), q.w());
+// One column of timeseries.csv: its name and how a row gives its field, as a number written with
+// `decimals` places (NaN: an empty field) or as text. The one table of the file's columns: the
+// writer, the reader's header and timeseriesColumns all follow it.
+struct Column {
+  std::string name;
+  int decimals = 6;
+  std::function<double(const TimeseriesRow&)> number;
+  std::function<std::string(const TimeseriesRow&)> text;  // set for the text columns
+};
+
+constexpr double kEmpty = std::numeric_limits<double>::quiet_NaN();
+
+double component(const model::JointVector& v, int i) { return i < v.size() ? v[i] : 0.0; }
+
+// x, y, z and the unit quaternion qx, qy, qz, qw of a pose, when there is one.
+void addPose(std::vector<Column>& c, const std::string& prefix, std::function<std::optional<core::Pose>(const TimeseriesRow&)> pose) {
+  for (int k = 0; k < 7; ++k) {
+    c.push_back({prefix + kPoseFields[k], 6, [pose, k](const TimeseriesRow& r) {
+                   const auto M = pose(r);
+                   if (!M) return kEmpty;
+                   if (k < 3) return M->translation()[k];
+                   const Eigen::Quaterniond q(M->linear());
+                   return k == 3 ? q.x() : k == 4 ? q.y() : k == 5 ? q.z() : q.w();
+                 }, {}});
+  }
+}
+
+std::vector<Column> columns(const model::ArmModel& arm) {
+  using R = const TimeseriesRow&;
+  std::vector<Column> c;
+  c.push_back({"time", 3, [](R r) { return r.time; }, {}});
+  c.push_back({"task", -1, {}, [](R r) { return r.robot.task; }});
+  c.push_back({"phase", -1, {}, [](R r) { return r.robot.phase; }});
+  for (int i = 0; i < arm.dof(); ++i) c.push_back({"true_" + arm.armJoint(i).name, 6, [i](R r) { return r.trueJoints[i]; }, {}});
+  for (int i = 0; i < arm.dof(); ++i) c.push_back({"est_" + arm.armJoint(i).name, 6, [i](R r) { return component(r.robot.estimatedJoints, i); }, {}});
+  for (int i = 0; i < arm.dof(); ++i) c.push_back({"cmd_" + arm.armJoint(i).name, 5, [i](R r) { return component(r.robot.commands.jointVelocity, i); }, {}});
+  c.push_back({"true_jaw", 6, [](R r) { return r.trueJaw; }, {}});
+  c.push_back({"gripper_cmd", 3, [](R r) { return r.robot.commands.gripper; }, {}});
+  c.push_back({"wrist_current_A", 5, [](R r) { return r.wristCurrent; }, {}});
+  c.push_back({"ee_error_m", 6, [](R r) { return r.eeError; }, {}});
+  for (int k = 0; k < 3; ++k) c.push_back({std::string("base_d") + "xyz"[k] + "_m", 6, [k](R r) { return r.baseDisplacement[k]; }, {}});
+  c.push_back({"valve_angle_rad", 6, [](R r) { return r.valveAngle; }, {}});
+  c.push_back({"connector_depth_m", 6, [](R r) { return r.connectorDepth; }, {}});
+  c.push_back({"detections", 0, [](R r) { return static_cast<double>(r.detections); }, {}});
+  c.push_back({"grasp", -1, {}, [](R r) { return std::string(graspName(r.grasp)); }});
+  c.push_back({"est_jaw", 6, [](R r) { return r.robot.estimatedJaw; }, {}});
+  addPose(c, "vehicle_", [](R r) { return std::optional<core::Pose>(r.wMa); });
+  addPose(c, "connector_", [](R r) { return std::optional<core::Pose>(r.wMh); });
+  for (int k = 0; k < 3; ++k) c.push_back({std::string("water_v") + "xyz"[k] + "_mps", 5, [k](R r) { return r.waterVelocity[k]; }, {}});
+  addPose(c, "believed_object_", [](R r) { return r.robot.bMo; });
+  for (int k = 0; k < 3; ++k)
+    c.push_back({std::string("target_") + "xyz"[k] + "_m", 6, [k](R r) { return r.robot.target ? (*r.robot.target)[k] : kEmpty; }, {}});
+  return c;
 }
 
 std::vector<std::string> header(const model::ArmModel& arm) {
-  std::vector<std::string> h{"time", "task", "phase"};
-  for (const char* prefix : {"true_", "est_", "cmd_"})
-    for (int i = 0; i < arm.dof(); ++i) h.push_back(prefix + arm.armJoint(i).name);
-  for (const char* c : {"true_jaw", "gripper_cmd", "wrist_current_A", "ee_error_m", "base_dx_m", "base_dy_m", "base_dz_m", "valve_angle_rad",
-                        "connector_depth_m", "detections", "grasp", "est_jaw"})
-    h.push_back(c);
-  for (const char* body : {"vehicle_", "connector_"})
-    for (const char* f : kPoseFields) h.push_back(body + std::string(f));
-  for (const char* c : {"water_vx_mps", "water_vy_mps", "water_vz_mps"}) h.push_back(c);
-  for (const char* f : kPoseFields) h.push_back("believed_object_" + std::string(f));
-  for (const char* c : {"target_x_m", "target_y_m", "target_z_m"}) h.push_back(c);
+  std::vector<std::string> h;
+  for (const Column& c : columns(arm)) h.push_back(c.name);
   return h;
 }
 
@@ -83,26 +127,36 @@ class Fields {
 void writeTimeseries(const std::filesystem::path& file, const model::ArmModel& arm, const std::vector<TimeseriesRow>& rows) {
   std::unique_ptr<FILE, int (*)(FILE*)> f(std::fopen(file.c_str(), "w"), std::fclose);
   if (!f) throw core::InputError({file.string(), 0}, "", "cannot write");
-  const std::vector<std::string> names = header(arm);
-  for (std::size_t i = 0; i < names.size(); ++i) std::fprintf(f.get(), "%s%s", i ? "," : "", names[i].c_str());
+  const std::vector<Column> table = columns(arm);
+  for (std::size_t i = 0; i < table.size(); ++i) std::fprintf(f.get(), "%s%s", i ? "," : "", table[i].name.c_str());
   std::fprintf(f.get(), "\n");
   for (const TimeseriesRow& r : rows) {
-    std::fprintf(f.get(), "%.3f,%s,%s", r.time, r.robot.task.c_str(), r.robot.phase.c_str());
-    for (int i = 0; i < arm.dof(); ++i) std::fprintf(f.get(), ",%.6f", r.trueJoints[i]);
-    for (int i = 0; i < arm.dof(); ++i) std::fprintf(f.get(), ",%.6f", i < r.robot.estimatedJoints.size() ? r.robot.estimatedJoints[i] : 0.0);
-    for (int i = 0; i < arm.dof(); ++i)
-      std::fprintf(f.get(), ",%.5f", i < r.robot.commands.jointVelocity.size() ? r.robot.commands.jointVelocity[i] : 0.0);
-    std::fprintf(f.get(), ",%.6f,%.3f,%.5f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%d,%s,%.6f", r.trueJaw, r.robot.commands.gripper, r.wristCurrent, r.eeError,
-                 r.baseDisplacement.x(), r.baseDisplacement.y(), r.baseDisplacement.z(), r.valveAngle, r.connectorDepth, r.detections,
-                 graspName(r.grasp), r.robot.estimatedJaw);
-    printPose(f.get(), r.wMa);
-    printPose(f.get(), r.wMh);
-    std::fprintf(f.get(), ",%.5f,%.5f,%.5f", r.waterVelocity.x(), r.waterVelocity.y(), r.waterVelocity.z());
-    if (r.robot.bMo) printPose(f.get(), *r.robot.bMo);
-    else std::fprintf(f.get(), ",,,,,,,");
-    if (r.robot.target) std::fprintf(f.get(), ",%.6f,%.6f,%.6f\n", r.robot.target->x(), r.robot.target->y(), r.robot.target->z());
-    else std::fprintf(f.get(), ",,,\n");
+    for (std::size_t i = 0; i < table.size(); ++i) {
+      if (i) std::fputc(',', f.get());
+      const Column& c = table[i];
+      if (c.text) {
+        std::fputs(c.text(r).c_str(), f.get());
+      } else if (const double v = c.number(r); !std::isnan(v)) {
+        std::fprintf(f.get(), "%.*f", c.decimals, v);
+      }
+    }
+    std::fputc('\n', f.get());
   }
+}
+
+std::vector<TimeseriesColumn> timeseriesColumns(const model::ArmModel& arm, const std::vector<TimeseriesRow>& rows) {
+  std::vector<TimeseriesColumn> out;
+  for (const Column& c : columns(arm)) {
+    TimeseriesColumn column;
+    column.name = c.name;
+    column.isText = static_cast<bool>(c.text);
+    for (const TimeseriesRow& r : rows) {
+      if (column.isText) column.texts.push_back(c.text(r));
+      else column.numbers.push_back(c.number(r));
+    }
+    out.push_back(std::move(column));
+  }
+  return out;
 }
 
 std::vector<TimeseriesRow> readTimeseries(const std::filesystem::path& file, const model::ArmModel& arm) {

@@ -38,6 +38,16 @@ struct TimeseriesRow {
 // target_x/y/z_m (base frame, empty when not servoing). Joint names are the URDF's.
 void writeTimeseries(const std::filesystem::path& file, const model::ArmModel& arm, const std::vector<TimeseriesRow>& rows);
 
+// The same columns in memory, each the whole series: a number per row (NaN where the file leaves
+// the field empty, the integer `detections` as a number) or, for task, phase and grasp, a text.
+struct TimeseriesColumn {
+  std::string name;
+  bool isText = false;
+  std::vector<double> numbers;       // when not isText
+  std::vector<std::string> texts;    // when isText
+};
+std::vector<TimeseriesColumn> timeseriesColumns(const model::ArmModel& arm, const std::vector<TimeseriesRow>& rows);
+
 // Reads a file writeTimeseries wrote for this arm. A missing file, a missing column or a value
 // that is not a number is an InputError located at the file and line (and naming the column).
 std::vector<TimeseriesRow> readTimeseries(const std::filesystem::path& file, const model::ArmModel& arm);

@@ -1,0 +1,34 @@
+# The Python module `panelsim` (pybind11 over libpanelsim.so): the package in build/python/panelsim
+# (PYTHONPATH=build/python), installed to <prefix>/lib/python3/dist-packages/panelsim. Built for
+# Debian's /usr/bin/python3, never the python3 first on PATH.
+set(Python_EXECUTABLE /usr/bin/python3)
+set(PYBIND11_FINDPYTHON ON)
+find_package(Python 3 REQUIRED COMPONENTS Interpreter Development.Module)
+find_package(pybind11 2.10 REQUIRED CONFIG)
+
+set(package_dir ${PROJECT_BINARY_DIR}/python/panelsim)
+file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+pybind11_add_module(panelsim_python MODULE ${sources})
+target_link_libraries(panelsim_python PRIVATE panelsim_library)
+panelsim_warnings(panelsim_python)
+
+set(PANELSIM_INSTALL_PYTHONDIR ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages)
+file(RELATIVE_PATH module_to_lib /p/${PANELSIM_INSTALL_PYTHONDIR}/panelsim /p/${CMAKE_INSTALL_LIBDIR})
+set_target_properties(panelsim_python PROPERTIES OUTPUT_NAME _panelsim LIBRARY_OUTPUT_DIRECTORY ${package_dir}
+  INSTALL_RPATH "$ORIGIN/${module_to_lib}")
+file(GLOB python_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/panelsim/*.py)
+foreach(file ${python_files})
+  get_filename_component(name ${file} NAME)
+  configure_file(${file} ${package_dir}/${name} COPYONLY)
+endforeach()
+
+install(TARGETS panelsim_python LIBRARY DESTINATION ${PANELSIM_INSTALL_PYTHONDIR}/panelsim)
+install(FILES ${python_files} DESTINATION ${PANELSIM_INSTALL_PYTHONDIR}/panelsim)
+
+if(PANELSIM_BUILD_TESTS)
+  # tests/python/test_<x>.py mirror python/src/<x>.cpp; pytest from Debian's python3-pytest.
+  add_test(NAME python_bindings
+           COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python_bindings PROPERTIES ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PANELSIM_BINARY=$<TARGET_FILE:panelsim>")
+endif()
