@@ -102,3 +102,11 @@ foreach(mode merge requeue)
   add_test(NAME study_slurm_${mode} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/study_slurm_test.sh ${mode} $<TARGET_FILE:panelsim>)
   set_tests_properties(study_slurm_${mode} PROPERTIES SKIP_RETURN_CODE 77 RESOURCE_LOCK slurm TIMEOUT 1800)
 endforeach()
+
+# The installed package from an outside project (examples/): installed into a scratch prefix in
+# the build tree, the examples built against it and run (not under sanitizers: an instrumented
+# libpanelsim.so needs its runtime loaded first in the examples).
+if(NOT PANELSIM_SANITIZE)
+  add_test(NAME install_examples COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(install_examples PROPERTIES TIMEOUT 900 RESOURCE_LOCK install_prefix)
+endif()

@@ -1,0 +1,6 @@
+cmake_minimum_required(VERSION 3.22)
+project(check_trajectory LANGUAGES CXX)
+find_package(panelsim 0.1 REQUIRED)
+add_executable(check_trajectory check_trajectory.cpp)
+target_compile_features(check_trajectory PRIVATE cxx_std_17)
+target_link_libraries(check_trajectory PRIVATE panelsim::panelsim)

@@ -1,0 +1,6 @@
+cmake_minimum_required(VERSION 3.22)
+project(run_valve LANGUAGES CXX)
+find_package(panelsim 0.1 REQUIRED)
+add_executable(run_valve run_valve.cpp)
+target_compile_features(run_valve PRIVATE cxx_std_17)
+target_link_libraries(run_valve PRIVATE panelsim::panelsim)
