@@ -12,6 +12,7 @@ PACKAGES="cmake g++ make ccache pkg-config
   libompl-dev libfcl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev libode-dev ompl-demos
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-matplotlib python3-numpy python3-pandas python3-statsmodels
+  pybind11-dev python3-pybind11 python3-dev python3-pytest
   chromium
   clang libclang-rt-14-dev libfuzzer-14-dev
   slurm-wlm munge"

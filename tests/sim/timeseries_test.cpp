@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -127,4 +128,38 @@ TEST(Timeseries, AMissingOrMalformedFileIsALocatedError) {
   // Only a header.
   std::ofstream(scratch("header_only.csv")) << text.substr(0, text.find('\n') + 1);
   EXPECT_NE(errorOf(scratch("header_only.csv")).find("no rows"), std::string::npos);
+}
+
+TEST(Timeseries, ColumnsInMemoryAreTheFilesColumns) {
+  const auto file = scratch("columns.csv");
+  const std::vector<sim::TimeseriesRow> rows{row(0.0, false), row(0.02, true)};
+  sim::writeTimeseries(file, tank()->arm, rows);
+  std::ifstream in(file);
+  std::string header;
+  std::getline(in, header);
+  const std::vector<sim::TimeseriesColumn> columns = sim::timeseriesColumns(tank()->arm, rows);
+  std::string names;
+  for (const auto& c : columns) names += (names.empty() ? "" : ",") + c.name;
+  EXPECT_EQ(names, header);
+  for (const auto& c : columns) {
+    EXPECT_EQ(c.isText ? c.texts.size() : c.numbers.size(), 2u) << c.name;
+    EXPECT_EQ(c.isText, c.name == "task" || c.name == "phase" || c.name == "grasp") << c.name;
+  }
+  const auto column = [&](const std::string& name) {
+    for (const auto& c : columns)
+      if (c.name == name) return c;
+    ADD_FAILURE() << name;
+    return sim::TimeseriesColumn{};
+  };
+  EXPECT_EQ(column("grasp").texts[1], "hotstab");
+  EXPECT_EQ(column("true_Elbow").numbers[1], rows[1].trueJoints[2]);  // unrounded, unlike the file
+  EXPECT_EQ(column("detections").numbers[0], 2.0);
+  EXPECT_TRUE(std::isnan(column("believed_object_x").numbers[0]));  // not located yet: empty in the file
+  EXPECT_EQ(column("believed_object_x").numbers[1], rows[1].robot.bMo->translation().x());
+  EXPECT_TRUE(std::isnan(column("target_z_m").numbers[0]));
+  EXPECT_EQ(column("target_z_m").numbers[1], 0.25);
+  // The file's second line: empty fields where the columns are NaN.
+  std::string first;
+  std::getline(in, first);
+  EXPECT_NE(first.find(",,,,,,,,,,"), std::string::npos) << first;  // 7 belief + 3 target fields
 }
