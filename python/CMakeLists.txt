@@ -26,9 +26,13 @@ install(TARGETS panelsim_python LIBRARY DESTINATION ${PANELSIM_INSTALL_PYTHONDIR
 install(FILES ${python_files} DESTINATION ${PANELSIM_INSTALL_PYTHONDIR}/panelsim)
 
 if(PANELSIM_BUILD_TESTS)
-  # tests/python/test_<x>.py mirror python/src/<x>.cpp; pytest from Debian's python3-pytest.
-  add_test(NAME python_bindings
-           COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python
-           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(python_bindings PROPERTIES ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PANELSIM_BINARY=$<TARGET_FILE:panelsim>")
+  # tests/python/test_<x>.py mirror python/src/<x>.cpp, one CTest each (so that -j runs them side
+  # by side); pytest from Debian's python3-pytest.
+  file(GLOB python_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/python/test_*.py)
+  foreach(test ${python_tests})
+    get_filename_component(name ${test} NAME_WE)
+    string(REGEX REPLACE "^test_" "python_" name ${name})
+    add_test(NAME ${name} COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${test} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PANELSIM_BINARY=$<TARGET_FILE:panelsim>")
+  endforeach()
 endif()

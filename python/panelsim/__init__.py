@@ -17,6 +17,8 @@ import tempfile
 from ._panelsim import (CheckResult, Contact, InputError, Phase, RunResult, TaskOutcome, World,
                         WaypointError, check, load_world, run, _study)
 
+InputError.__module__ = "panelsim"  # shown as panelsim.InputError in tracebacks
+
 __all__ = ["World", "RunResult", "TaskOutcome", "Phase", "WaypointError", "Contact", "CheckResult",
            "StudyResult", "InputError", "load_world", "run", "study", "check"]
 

@@ -39,5 +39,5 @@ def test_a_bad_override_is_the_cli_message():
 
 
 def test_an_unknown_key_is_refused():
-    with pytest.raises(panelsim.InputError, match="no.such.key"):
+    with pytest.raises(panelsim.InputError, match=r"tank.yaml: no: unknown key \(known here: arm, "):
         panelsim.load_world(set={"no.such.key": 1})
