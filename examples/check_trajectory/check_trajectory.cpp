@@ -15,7 +15,8 @@ int main(int argc, char** argv) {
   using namespace panelsim;
   try {
     const auto data = core::dataDir();
-    const auto world = model::loadWorld(data / "worlds" / "tank.yaml", data);
+    // The world as its file states it: the robot model's nominal scene, without its deviations.
+    const auto world = model::loadWorld(data / "worlds" / "tank.yaml", data)->robot;
     const double jaw = world->initialJaw(model::Task::Valve);
     std::vector<planning::Trajectory> trajectories;
     for (int i = 1; i < argc; ++i) trajectories.push_back(planning::readTrajectory(argv[i], world->arm, jaw));

@@ -3,7 +3,7 @@
 
 #include <panelsim/core/data_dir.hpp>
 #include <panelsim/core/error.hpp>
-#include <panelsim/mission/intervention.hpp>
+#include <panelsim/trial/intervention.hpp>
 #include <panelsim/model/world.hpp>
 
 int main(int argc, char** argv) {
@@ -11,7 +11,7 @@ int main(int argc, char** argv) {
   try {
     const auto data = core::dataDir();  // worlds/, meshes/, robots: the installed data
     const auto world = model::loadWorld(argc > 1 ? argv[1] : data / "worlds" / "tank.yaml", data);
-    const auto trial = mission::runIntervention(world, {model::Task::Valve}, /*seed=*/1);
+    const auto trial = trial::runIntervention(world, {model::Task::Valve}, /*seed=*/1);
     for (const auto& phase : trial.result.phases)
       std::printf("%7.2f s  %-26s %s\n", phase.end, phase.name.c_str(), phase.ok ? "ok" : phase.reason.c_str());
     for (const auto& task : trial.result.tasks)

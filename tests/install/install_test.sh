@@ -15,7 +15,7 @@ mkdir -p "$scratch"
 cmake --install "$build" --prefix "$prefix" >"$scratch/install.log"
 data="$prefix/share/panelsim"
 for f in worlds/tank.yaml worlds/robots/arm5e.urdf meshes/panel.obj planners/default.yaml scripts/plot_run.py web/replay/replay.html \
-         include/panelsim/mission/intervention.hpp lib/cmake/panelsim/panelsimConfig.cmake; do
+         include/panelsim/trial/intervention.hpp lib/cmake/panelsim/panelsimConfig.cmake; do
   case $f in include/*|lib/*) path="$prefix/$f" ;; *) path="$data/$f" ;; esac
   [ -f "$path" ] || { echo "install_test: not installed: $path" >&2; exit 1; }
 done

@@ -12,7 +12,7 @@ using namespace panelsim;
 
 namespace {
 
-const model::ArmModel& arm() { return test::tankModel()->world().arm; }
+const model::ArmModel& arm() { return test::tankModel()->robot().arm; }
 
 std::string errorOf(const std::function<void()>& f) {
   try {

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "mission/intervention.hpp"
+#include "trial/intervention.hpp"
 #include "study/study_support.hpp"
 
 using namespace panelsim;
@@ -11,10 +11,10 @@ using namespace panelsim;
 // runIntervention for the same world, tasks, seed and limit.
 TEST(InterventionTrial, IsTheInterventionOfTheSameSeed) {
   const auto world = model::loadWorld(test::sourceDir() / "worlds" / "tank.yaml", test::sourceDir());
-  mission::InterventionOptions options;
+  trial::InterventionOptions options;
   options.timeLimit = 60.0;
-  const mission::TrialResult direct = mission::runIntervention(world, {model::Task::Valve}, 4, options).result;
-  const mission::TrialResult viaStudy = study::interventionTrial()(world, {model::Task::Valve}, 4, 60.0);
+  const trial::TrialResult direct = trial::runIntervention(world, {model::Task::Valve}, 4, options).result;
+  const trial::TrialResult viaStudy = study::interventionTrial()(world, {model::Task::Valve}, 4, 60.0);
   EXPECT_TRUE(viaStudy.success());
   EXPECT_EQ(viaStudy.seed, 4u);
   EXPECT_EQ(viaStudy.simulatedTime, direct.simulatedTime);
