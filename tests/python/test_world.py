@@ -38,6 +38,9 @@ def test_a_bad_override_is_the_cli_message():
     assert cli.stderr.strip() == "panelsim: " + str(e.value).replace(str(SOURCE / "worlds/tank.yaml"), "worlds/tank.yaml")
 
 
-def test_an_unknown_key_is_refused():
-    with pytest.raises(panelsim.InputError, match=r"tank.yaml: no: unknown key \(known here: arm, "):
+def test_an_unknown_key_is_refused_as_the_cli_refuses_it():
+    with pytest.raises(panelsim.InputError, match=r"^override no.such.key=1: no: unknown key \(known here: arm, ") as e:
         panelsim.load_world(set={"no.such.key": 1})
+    cli = run_cli("info", "--set", "no.such.key=1")
+    assert cli.returncode == 2
+    assert cli.stderr.strip() == "panelsim: " + str(e.value)
