@@ -54,7 +54,7 @@ target_include_directories(panelsim_planning SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
 panelsim_layer(sim      LAYERS physics sensing)
 # mission includes one header of sim, the RobotPort interface (header only), and links no sim.
 panelsim_layer(mission  LAYERS control planning)
-panelsim_layer(trial    LAYERS mission sim)
+panelsim_layer(trial    LAYERS mission sim LIBS Threads::Threads)
 panelsim_layer(study    LAYERS trial LIBS nlohmann_json::nlohmann_json)
 panelsim_layer(replay   LAYERS sim LIBS nlohmann_json::nlohmann_json)
 

@@ -5,6 +5,8 @@ hot-stab connector, simulated with Bullet, ArUco on rendered frames, OMPL on FCL
     world = panelsim.load_world('worlds/tank.yaml', set={'arm.encoders.offset': '2deg'})
     r = panelsim.run(world, task='valve', seed=1)
     r.success, r.phases, r.timeseries['true_Slew']   # numpy arrays by column
+    t = panelsim.Trial(world, task='valve', seed=1)  # the same trial, stepped
+    while t.step(): t.measurements['encoders'], t.truth['q']
     s = panelsim.study('results/miscalibration/study.yaml', trials=4, threads=2)
     s.frame()                                        # a pandas DataFrame of trials.csv's rows
 
@@ -14,12 +16,12 @@ import os
 import shutil
 import tempfile
 
-from ._panelsim import (CheckResult, Contact, InputError, Phase, RunResult, TaskOutcome, World,
+from ._panelsim import (CheckResult, Contact, InputError, Phase, RunResult, TaskOutcome, Trial, World,
                         WaypointError, check, load_world, run, _study)
 
 InputError.__module__ = "panelsim"  # shown as panelsim.InputError in tracebacks
 
-__all__ = ["World", "RunResult", "TaskOutcome", "Phase", "WaypointError", "Contact", "CheckResult",
+__all__ = ["World", "RunResult", "Trial", "TaskOutcome", "Phase", "WaypointError", "Contact", "CheckResult",
            "StudyResult", "InputError", "load_world", "run", "study", "check"]
 
 

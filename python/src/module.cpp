@@ -6,6 +6,7 @@ PYBIND11_MODULE(_panelsim, m) {
   panelsim::python::bindErrors(m);
   panelsim::python::bindWorld(m);
   panelsim::python::bindRun(m);
+  panelsim::python::bindTrial(m);
   panelsim::python::bindStudy(m);
   panelsim::python::bindCheck(m);
 }

@@ -73,11 +73,7 @@ void bindRun(py::module_& m) {
   m.def("run",
         [](const WorldHandle& world, const std::string& task, std::uint64_t seed, const std::optional<std::string>& vision,
            const std::optional<bool>& vkc, const std::optional<std::string>& approach, double timeLimit) {
-          std::vector<model::Override> extra;
-          if (vision) extra.emplace_back("vision.mode", *vision);
-          if (vkc) extra.emplace_back("controller.visual_kinematic_controller", *vkc ? "true" : "false");
-          if (approach) extra.emplace_back("controller.approach", *approach);
-          const WorldHandle w = withOverrides(world, extra);
+          const WorldHandle w = withRunOptions(world, vision, vkc, approach);
           const std::vector<model::Task> tasks = tasksNamed(task);
           TrialOutput out;
           {

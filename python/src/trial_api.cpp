@@ -18,13 +18,34 @@ std::vector<model::Task> tasksNamed(const std::string& task) {
   throw core::InputError({}, "task", "'" + task + "' is not one of: valve, hotstab, both");
 }
 
-TrialOutput runTrial(const WorldHandle& world, const std::vector<model::Task>& tasks, std::uint64_t seed, double timeLimit) {
+WorldHandle withRunOptions(const WorldHandle& world, const std::optional<std::string>& vision, const std::optional<bool>& vkc,
+                           const std::optional<std::string>& approach) {
+  std::vector<model::Override> extra;
+  if (vision) extra.emplace_back("vision.mode", *vision);
+  if (vkc) extra.emplace_back("controller.visual_kinematic_controller", *vkc ? "true" : "false");
+  if (approach) extra.emplace_back("controller.approach", *approach);
+  return withOverrides(world, extra);
+}
+
+namespace {
+
+trial::InterventionOptions recordedWithin(double timeLimit) {
   if (!(timeLimit > 0.0)) throw core::InputError({}, "time_limit", "must be > 0, got " + core::formatNumber(timeLimit));
   trial::InterventionOptions options;
   options.timeLimit = timeLimit;
   options.record = true;
-  trial::Intervention run = trial::runIntervention(world.world, tasks, seed, options);
+  return options;
+}
+
+}  // namespace
+
+TrialOutput runTrial(const WorldHandle& world, const std::vector<model::Task>& tasks, std::uint64_t seed, double timeLimit) {
+  trial::Intervention run = trial::runIntervention(world.world, tasks, seed, recordedWithin(timeLimit));
   return {std::move(run.result), sim::timeseriesColumns(world.world->arm, run.timeseries)};
+}
+
+std::unique_ptr<trial::Trial> makeTrial(const WorldHandle& world, const std::vector<model::Task>& tasks, std::uint64_t seed, double timeLimit) {
+  return std::make_unique<trial::Trial>(world.world, tasks, seed, recordedWithin(timeLimit));
 }
 
 StudyRows runStudy(const std::filesystem::path& file, int trials, int threads, const std::filesystem::path& out, bool progress) {

@@ -1,13 +1,16 @@
 #pragma once
 // The trial and study functions of the library that the module calls, in one place: the trial
-// runner (trial::runIntervention) and the study runner.
+// runner (trial::runIntervention), the steppable trial (trial::Trial) and the study runner.
 #include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include <memory>
+
 #include "trial/intervention.hpp"
+#include "trial/trial.hpp"
 #include "planning/trajectory.hpp"
 #include "sim/timeseries.hpp"
 #include "world_handle.hpp"
@@ -28,8 +31,16 @@ struct TrialOutput {
   std::vector<sim::TimeseriesColumn> timeseries;  // timeseries.csv's columns
 };
 
+// The world as `panelsim run --vision V [--no-vkc] --approach A` runs it: each given option as the
+// world key it sets, after the world's own overrides.
+WorldHandle withRunOptions(const WorldHandle& world, const std::optional<std::string>& vision, const std::optional<bool>& vkc,
+                           const std::optional<std::string>& approach);
+
 // One intervention, recorded, as `panelsim run` runs it.
 TrialOutput runTrial(const WorldHandle& world, const std::vector<model::Task>& tasks, std::uint64_t seed, double timeLimit);
+
+// The same trial, not yet started, for its caller to step (recorded as well).
+std::unique_ptr<trial::Trial> makeTrial(const WorldHandle& world, const std::vector<model::Task>& tasks, std::uint64_t seed, double timeLimit);
 
 // A study as `panelsim study FILE --trials N --threads T --out OUT` runs it (trials < 0: the
 // file's count), without its summary: trials.csv and study.json in `out`. Returns trials.csv's

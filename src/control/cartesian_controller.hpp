@@ -5,6 +5,7 @@
 // roll is held at a commanded angle as a fourth task row (otherwise the preferred posture's
 // wrist value would spin the gripper); any further redundancy goes to the preferred posture
 // through the null space. Works on the robot's belief of its joints, never on the truth.
+#include "control/arm_servo.hpp"
 #include "model/arm_model.hpp"
 #include "model/world_spec.hpp"
 
@@ -29,13 +30,17 @@ struct CartesianStep {
   bool reached = false;         // distance within tolerance
 };
 
-class CartesianController {
+class CartesianController : public ArmServo {
  public:
   CartesianController(const model::ArmModel& arm, CartesianGains gains, model::JointVector preferred);
 
   // One control tick: from the believed joints q, toward `target` (base frame), holding the
   // last joint at `wristRoll`.
   CartesianStep step(const model::JointVector& q, const core::Vec3& target, double wristRoll) const;
+  // ArmServo: step's joint velocities.
+  model::JointVector jointVelocity(const model::JointVector& q, const core::Vec3& target, double wristRoll) const override {
+    return step(q, target, wristRoll).qdot;
+  }
 
   const CartesianGains& gains() const { return gains_; }
 

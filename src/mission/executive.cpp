@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include "model/ik.hpp"
 #include "model/kinematics.hpp"
@@ -95,6 +96,11 @@ bool Executive::timedOut(double start, double timeout, std::string& reason) cons
 }
 
 void Executive::tick(const model::JointVector& qdot) {
+  // A user's own servo (control::ArmServo) may get the size wrong: a clear error, not Eigen's abort.
+  if (qdot.size() != model_.arm.dof()) {
+    throw std::invalid_argument("the arm servo gave " + std::to_string(qdot.size()) + " joint velocities for an arm of " +
+                                std::to_string(model_.arm.dof()) + " joints");
+  }
   model::Commands c;
   c.jointVelocity = qdot;
   c.gripper = gripper_;
@@ -211,7 +217,7 @@ bool Executive::reachWaypoint(const std::string& phase, const std::string& name,
     if (timedOut(start, model_.controller.waypointTimeout, why)) {
       return end(false, format("still %.1f cm away (believed): ", 100.0 * distance) + why);
     }
-    tick(robot_.cartesian().step(robot_.joints(), target, wristHold_).qdot);
+    tick(robot_.servo().jointVelocity(robot_.joints(), target, wristHold_));
   }
 }
 
@@ -246,7 +252,7 @@ bool Executive::moveGripper(const std::string& phase, double command) {
   std::string why;
   // Done when the jaw has settled: open, closed, or stopped on what it holds.
   while (true) {
-    tick(robot_.cartesian().step(robot_.joints(), hold, wristHold_).qdot);
+    tick(robot_.servo().jointVelocity(robot_.joints(), hold, wristHold_));
     if (std::abs(robot_.jaw() - reference) > c.gripperSettleMotion) {
       reference = robot_.jaw();
       referenceTime = port_.time();
@@ -281,7 +287,7 @@ bool Executive::turnWrist(const std::string& phase, double velocity, bool byCurr
       return end(false, format("the wrist reached its limit (%.2f rad) before the current passed %.2f A", limitAngle, threshold));
     }
     if (timedOut(start, timeout, why)) return end(false, why);
-    model::JointVector qdot = robot_.cartesian().step(robot_.joints(), hold, robot_.joints()[wrist]).qdot;
+    model::JointVector qdot = robot_.servo().jointVelocity(robot_.joints(), hold, robot_.joints()[wrist]);
     qdot[wrist] = velocity;
     tick(qdot);
   }

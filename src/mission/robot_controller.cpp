@@ -13,12 +13,13 @@ model::JointVector vectorOf(const std::vector<double>& v) {
 
 }  // namespace
 
-RobotController::RobotController(std::shared_ptr<const model::RobotModel> robotModel)
+RobotController::RobotController(std::shared_ptr<const model::RobotModel> robotModel, std::shared_ptr<const control::ArmServo> servo)
     : model_(robotModel),
       vkcEnabled_(robotModel->controller.visualKinematicController),
       vkc_(robotModel),
       objects_(robotModel),
       cartesian_(robotModel->arm, control::CartesianGains::of(robotModel->controller), vectorOf(robotModel->controller.preferredPosture)),
+      servo_(std::move(servo)),
       encoders_(model::JointVector::Zero(robotModel->arm.dof())) {}
 
 void RobotController::update(const model::Measurements& m) {

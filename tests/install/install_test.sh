@@ -15,7 +15,7 @@ mkdir -p "$scratch"
 cmake --install "$build" --prefix "$prefix" >"$scratch/install.log"
 data="$prefix/share/panelsim"
 for f in worlds/tank.yaml worlds/robots/arm5e.urdf meshes/panel.obj planners/default.yaml scripts/plot_run.py web/replay/replay.html \
-         include/panelsim/trial/intervention.hpp lib/cmake/panelsim/panelsimConfig.cmake; do
+         include/panelsim/trial/intervention.hpp include/panelsim/trial/trial.hpp lib/cmake/panelsim/panelsimConfig.cmake; do
   case $f in include/*|lib/*) path="$prefix/$f" ;; *) path="$data/$f" ;; esac
   [ -f "$path" ] || { echo "install_test: not installed: $path" >&2; exit 1; }
 done
@@ -33,6 +33,9 @@ examples="$scratch/examples"
 cat run_valve.out
 grep -qx "data: $data" run_valve.out || { echo "install_test: run_valve did not read the installed data ($data)" >&2; exit 1; }
 grep -q "^valve: success after " run_valve.out
+"$examples/own_controller/own_controller" >own_controller.out || { cat own_controller.out >&2; echo "install_test: own_controller failed" >&2; exit 1; }
+cat own_controller.out
+grep -q "^valve: success after " own_controller.out
 status=0
 "$examples/check_trajectory/check_trajectory" >check.out || status=$?
 cat check.out

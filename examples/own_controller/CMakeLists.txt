@@ -1,0 +1,6 @@
+cmake_minimum_required(VERSION 3.22)
+project(own_controller LANGUAGES CXX)
+find_package(panelsim 0.1 REQUIRED)
+add_executable(own_controller own_controller.cpp)
+target_compile_features(own_controller PRIVATE cxx_std_17)
+target_link_libraries(own_controller PRIVATE panelsim::panelsim)
