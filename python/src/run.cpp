@@ -72,8 +72,8 @@ void bindRun(py::module_& m) {
 
   m.def("run",
         [](const WorldHandle& world, const std::string& task, std::uint64_t seed, const std::optional<std::string>& vision,
-           const std::optional<bool>& vkc, const std::optional<std::string>& approach, double timeLimit) {
-          const WorldHandle w = withRunOptions(world, vision, vkc, approach);
+           const std::optional<bool>& vkc, const std::optional<std::string>& approach, double timeLimit, const std::string& flow) {
+          const WorldHandle w = withRunOptions(world, flow, vision, vkc, approach);
           const std::vector<model::Task> tasks = tasksNamed(task);
           TrialOutput out;
           {
@@ -83,7 +83,7 @@ void bindRun(py::module_& m) {
           return RunResult{std::move(out.result), timeseriesDict(out.timeseries)};
         },
         py::arg("world"), py::arg("task") = "both", py::arg("seed") = 1, py::arg("vision") = py::none(), py::arg("vkc") = py::none(),
-        py::arg("approach") = py::none(), py::arg("time_limit") = 600.0,
+        py::arg("approach") = py::none(), py::arg("time_limit") = 600.0, py::arg("flow") = "project",
         R"(Runs one intervention, as `panelsim run` does, and returns a RunResult.
 
 world:      a World from load_world().
@@ -93,6 +93,7 @@ vision:     'image', 'corners' or 'ideal' (default: the world's vision.mode), as
 vkc:        False switches the visual kinematic controller off, as --no-vkc (default: the world's).
 approach:   'planned' or 'direct' (default: the world's controller.approach), as --approach.
 time_limit: s of simulated time for the whole trial (default 600), as --time-limit.
+flow:       'project' (the world's keys) or 'paper' (the seed paper's procedure), as --flow.
 
 The result: success, seed, simulated_time, tasks (TaskOutcome: task, success, failed_phase,
 reason, duration), phases (Phase: task, name, start, end, ok, reason), waypoint_errors

@@ -77,14 +77,15 @@ the caller one control tick at a time (step) or to a time (run_until), with a lo
 The robot's software runs on a thread of its own in lockstep with the caller (one of them runs at
 a time), so the numbers do not depend on how the trial is stepped.)")
       .def(py::init([](const WorldHandle& world, const std::string& task, std::uint64_t seed, const std::optional<std::string>& vision,
-                       const std::optional<bool>& vkc, const std::optional<std::string>& approach, double timeLimit) {
-             return makeTrial(withRunOptions(world, vision, vkc, approach), tasksNamed(task), seed, timeLimit);
+                       const std::optional<bool>& vkc, const std::optional<std::string>& approach, double timeLimit,
+                       const std::string& flow) {
+             return makeTrial(withRunOptions(world, flow, vision, vkc, approach), tasksNamed(task), seed, timeLimit);
            }),
            py::arg("world"), py::arg("task") = "both", py::arg("seed") = 1, py::arg("vision") = py::none(), py::arg("vkc") = py::none(),
-           py::arg("approach") = py::none(), py::arg("time_limit") = 600.0,
+           py::arg("approach") = py::none(), py::arg("time_limit") = 600.0, py::arg("flow") = "project",
            R"(Sets up a trial at time 0, the arm in the first task's initial posture, nothing run yet.
 The arguments are panelsim.run's: world, task ('valve', 'hotstab', 'both'), seed, vision,
-vkc, approach, time_limit. Bad input raises panelsim.InputError.)")
+vkc, approach, time_limit, flow. Bad input raises panelsim.InputError.)")
       .def("step", [](trial::Trial& t) {
              py::gil_scoped_release release;
              return t.step();

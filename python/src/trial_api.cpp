@@ -8,6 +8,7 @@
 #include "planning/scene.hpp"
 #include "study/intervention_trial.hpp"
 #include "study/trial_row.hpp"
+#include "trial/flow.hpp"
 
 namespace panelsim::python {
 
@@ -18,13 +19,18 @@ std::vector<model::Task> tasksNamed(const std::string& task) {
   throw core::InputError({}, "task", "'" + task + "' is not one of: valve, hotstab, both");
 }
 
-WorldHandle withRunOptions(const WorldHandle& world, const std::optional<std::string>& vision, const std::optional<bool>& vkc,
-                           const std::optional<std::string>& approach) {
+WorldHandle withRunOptions(const WorldHandle& world, const std::string& flow, const std::optional<std::string>& vision,
+                           const std::optional<bool>& vkc, const std::optional<std::string>& approach) {
   std::vector<model::Override> extra;
   if (vision) extra.emplace_back("vision.mode", *vision);
   if (vkc) extra.emplace_back("controller.visual_kinematic_controller", *vkc ? "true" : "false");
   if (approach) extra.emplace_back("controller.approach", *approach);
-  return withOverrides(world, extra);
+  const std::vector<model::Override> flowKeys = trial::flowOverrides(flow);
+  if (flowKeys.empty()) return withOverrides(world, extra);
+  std::vector<model::Override> all = flowKeys;  // first: the world's own overrides and the options win over them
+  all.insert(all.end(), world.overrides.begin(), world.overrides.end());
+  all.insert(all.end(), extra.begin(), extra.end());
+  return loadWorld(world.file, all);
 }
 
 namespace {

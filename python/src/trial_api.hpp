@@ -31,10 +31,10 @@ struct TrialOutput {
   std::vector<sim::TimeseriesColumn> timeseries;  // timeseries.csv's columns
 };
 
-// The world as `panelsim run --vision V [--no-vkc] --approach A` runs it: each given option as the
-// world key it sets, after the world's own overrides.
-WorldHandle withRunOptions(const WorldHandle& world, const std::optional<std::string>& vision, const std::optional<bool>& vkc,
-                           const std::optional<std::string>& approach);
+// The world as `panelsim run --flow F --vision V [--no-vkc] --approach A` runs it: the flow's keys
+// (trial/flow.hpp) before the world's own overrides, each given option's key after them.
+WorldHandle withRunOptions(const WorldHandle& world, const std::string& flow, const std::optional<std::string>& vision,
+                           const std::optional<bool>& vkc, const std::optional<std::string>& approach);
 
 // One intervention, recorded, as `panelsim run` runs it.
 TrialOutput runTrial(const WorldHandle& world, const std::vector<model::Task>& tasks, std::uint64_t seed, double timeLimit);

@@ -36,14 +36,6 @@ CLI::Option* addFlowOption(CLI::App* command, std::string& flow) {
       ->check(CLI::IsMember({"project", "paper"}));
 }
 
-std::vector<model::Override> flowOverrides(const std::string& flow) {
-  if (flow != "paper") return {};
-  return {{"controller.approach", "direct"},
-          {"controller.valve_stop", "position"},
-          {"controller.relocate_socket", "false"},
-          {"controller.track_object", "true"}};
-}
-
 std::vector<model::Task> tasksOf(const std::string& task) {
   std::vector<model::Task> tasks;
   if (task != "hotstab") tasks.push_back(model::Task::Valve);

@@ -26,12 +26,11 @@ void addSetOption(CLI::App* command, std::vector<std::string>& sets);
 // Those options as overrides; one without '=' or without a key is an InputError.
 std::vector<model::Override> parseSets(const std::vector<std::string>& sets);
 
-// `--flow paper`: the seed paper's procedure as published, as the world keys it sets (put before
-// the --set overrides, so that they win): the direct Cartesian approach, the valve turned to a
-// position stop, the socket located once, the object service's estimates tracked until it stops.
-// `--flow project` (the default) leaves the world's keys as they are.
+// `--flow paper`: the seed paper's procedure as published (trial::flowOverrides gives the world
+// keys it sets, put before the --set overrides, so that they win): the direct Cartesian approach,
+// the valve turned to a position stop, the socket located once, the object service's estimates
+// tracked until it stops. `--flow project` (the default) leaves the world's keys as they are.
 CLI::Option* addFlowOption(CLI::App* command, std::string& flow);
-std::vector<model::Override> flowOverrides(const std::string& flow);
 
 // A --task value (valve, hotstab or both) as the tasks it runs, the valve first.
 std::vector<model::Task> tasksOf(const std::string& task);

@@ -8,6 +8,7 @@
 #include "cli/study_trial.hpp"
 #include "cli/trial_run.hpp"
 #include "core/error.hpp"
+#include "trial/flow.hpp"
 
 namespace panelsim::cli {
 namespace {
@@ -106,7 +107,7 @@ void addRunCommand(CLI::App& app) {
   cmd->callback([a] {
     if (!a->from.empty()) return runStudyTrial(*a);
     TrialSetup setup;
-    setup.overrides = flowOverrides(a->flow);  // first: --set and the options below win over it
+    setup.overrides = trial::flowOverrides(a->flow);  // first: --set and the options below win over it
     for (const auto& o : parseSets(a->sets)) setup.overrides.push_back(o);
     if (a->noVkc) setup.overrides.emplace_back("controller.visual_kinematic_controller", "false");
     if (!a->approach.empty()) setup.overrides.emplace_back("controller.approach", a->approach);

@@ -74,3 +74,14 @@ def test_bad_input_and_the_docstrings():
     for name in ("step", "run_until", "run", "measurements", "commands", "truth", "phases", "outcome", "done", "time"):
         assert getattr(panelsim.Trial, name).__doc__, name
     assert "run_until" in panelsim.Trial.__doc__
+
+
+def test_the_papers_flow_as_on_the_cli(world):
+    t = panelsim.Trial(world, task="valve", seed=1, flow="paper")
+    t.run()
+    names = [p.name for p in t.phases]
+    assert "plan_approach" not in names and "reach_pre_manipulation" in names  # the paper's direct approach
+    with pytest.raises(panelsim.InputError, match="flow: 'papers' is not one of: project, paper"):
+        panelsim.Trial(world, flow="papers")
+    with pytest.raises(panelsim.InputError, match="flow"):
+        panelsim.run(world, flow="papers")
