@@ -20,6 +20,8 @@ set(allow_cli ${layers})
 # Single headers of a layer another layer may include without the rest of it: the mission talks
 # to the robot's port, a header-only interface of sim, and to nothing else of the simulation.
 set(allow_headers_mission sim/robot_port.hpp)
+# The trial hands a user's own servo to the robot: the servo interface, nothing else of control.
+set(allow_headers_trial control/arm_servo.hpp)
 # The robot's side: these layers see the robot model (model/robot_model.hpp) and never the truth
 # or the deviations, not even through another header.
 set(robot_side control planning mission)
