@@ -181,12 +181,13 @@ TEST(Trial, AUsersOwnServoDrivesTheArm) {
   EXPECT_GT(servo->calls.load(), 100);
   expectSameTrial(cartesian.result, own.result());
 
-  // A servo that never moves: the first waypoint is never reached, as the phase log says.
+  // A servo that never moves, on the direct approach (no planned path to bring the hand near the
+  // first waypoint): that waypoint is never reached, as the phase log says.
   struct Still : control::ArmServo {
     model::JointVector jointVelocity(const model::JointVector& q, const core::Vec3&, double) const override { return model::JointVector::Zero(q.size()); }
   };
   options.servo = std::make_shared<Still>();
-  trial::Trial still(world, kValve, 1, options);
+  trial::Trial still(tank({{"controller.approach", "direct"}}), kValve, 1, options);
   const trial::TrialResult& r = still.run();
   ASSERT_EQ(r.tasks.size(), 1u);
   EXPECT_FALSE(r.tasks[0].success);
