@@ -23,10 +23,10 @@ struct Bound {
   double min = -std::numeric_limits<double>::infinity();
   double max = std::numeric_limits<double>::infinity();
   bool minExclusive = false;
-  static Bound any() { return {}; }
-  static Bound positive() { return {0.0, std::numeric_limits<double>::infinity(), true}; }
-  static Bound nonNegative() { return {0.0}; }
-  static Bound range(double lo, double hi) { return {lo, hi}; }
+  static constexpr Bound any() { return {}; }
+  static constexpr Bound positive() { return {0.0, std::numeric_limits<double>::infinity(), true}; }
+  static constexpr Bound nonNegative() { return {0.0}; }
+  static constexpr Bound range(double lo, double hi) { return {lo, hi}; }
   // Empty when `value` satisfies the bound, else what it must be ("must be > 0").
   std::string violation(double value) const;
 };
@@ -51,6 +51,7 @@ class YamlMap {
   const std::string& keyPath() const { return path_; }
   std::string keyPath(const std::string& key) const;
   SourceLocation location(const std::string& key) const;  // of the key's value, else of the map
+  SourceLocation location() const { return {*file_, line_}; }  // of the map
   InputError error(const std::string& key, const std::string& message) const;
 
   // Optional reads: absent keys leave `out` as it is. Present keys are checked and converted.

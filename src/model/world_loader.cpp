@@ -1,13 +1,16 @@
-// Reading world files (the schema is documented in worlds/README.md) and compiling them into the
-// constant World model.
+// Reading world files (the schema is documented in worlds/README.md) into a spec, checking it
+// (model/validate) and compiling it into the constant World model. The reader converts and records
+// where each key was written; bounds and rules between keys are validate's, so a spec built in code
+// meets the same ones. What only a file can get wrong (an unknown key, a list not sized to the arm,
+// a key given that its mode ignores) is the reader's.
 #include <algorithm>
-#include <cmath>
-#include <map>
 
 #include "core/yaml.hpp"
 #include "model/arm_defaults.hpp"
 #include "model/load_cache.hpp"
+#include "model/validate.hpp"
 #include "model/world.hpp"
+#include "model/world_keys.hpp"
 
 namespace panelsim::model {
 
@@ -16,8 +19,22 @@ using core::YamlMap;
 
 namespace {
 
-// Where each key that is checked after reading was written, so later checks stay located.
-using Locations = std::map<std::string, core::SourceLocation>;
+// Where each key was written, so that validate and the checks against the arm stay located.
+using Locations = KeyLocations;
+
+// Records where the file wrote the mapping `m` (its parent's line when absent).
+void note(const YamlMap& m, Locations& where) { where[m.keyPath()] = m.location(); }
+
+// Reads a section's number keys (model/world_keys) and records where each was written. Per-joint
+// lists are left to the section's reader, which sizes them to the arm.
+template <class S>
+void readNumbers(YamlMap& m, S& section, const KeyTable<S>& table, Locations& where) {
+  note(m, where);
+  for (const auto& key : table) {
+    if (m.has(key.name)) where[m.keyPath(key.name)] = m.location(key.name);
+    if (!key.perJoint) std::visit([&](auto member) { m.read(key.name, section.*member); }, key.member);
+  }
+}
 
 void readMesh(YamlMap& m, const std::string& key, MeshRef& ref, Locations& where) {
   if (!m.take(key)) return;
@@ -29,73 +46,61 @@ void readMesh(YamlMap& m, const std::string& key, MeshRef& ref, Locations& where
   YamlMap r = m.map(key);
   r.require("file");
   r.readPath("file", ref.file);
-  r.read("scale", ref.scale, Bound::positive());
+  readNumbers(r, ref, meshKeys(), where);
   r.read("origin", ref.origin);
   r.finish();
 }
 
 // A box in an object frame, written {min: [x, y, z], max: [x, y, z]}.
-void readBox(YamlMap& parent, const std::string& key, Eigen::AlignedBox3d& box) {
+void readBox(YamlMap& parent, const std::string& key, Eigen::AlignedBox3d& box, Locations& where) {
   if (!parent.has(key)) return;
   YamlMap m = parent.map(key);
+  note(m, where);
+  if (m.has("max")) where[m.keyPath("max")] = m.location("max");
   core::Vec3 lo = box.min(), hi = box.max();
   m.read("min", lo);
   m.read("max", hi);
   m.finish();
-  if ((lo.array() >= hi.array()).any()) throw m.error("max", "must exceed min on every axis");
-  box = Eigen::AlignedBox3d(lo, hi);
+  box.min() = lo;  // as written: validate checks that max exceeds min
+  box.max() = hi;
 }
 
 void readValve(YamlMap m, ValveSpec& v, Locations& where) {
   m.read("pose", v.pMo);
   readMesh(m, "mesh", v.mesh, where);
-  m.read("mass", v.mass, Bound::positive());
-  m.read("breakaway_torque", v.breakawayTorque, Bound::nonNegative());
-  m.read("viscous_friction", v.viscousFriction, Bound::nonNegative());
-  m.read("stem_inertia", v.stemInertia, Bound::positive());
-  m.read("range", v.range, Bound{0.0, 2.0 * M_PI, true});
-  m.read("initial_angle", v.initialAngle, Bound::range(0.0, 2.0 * M_PI));
-  readBox(m, "grasp_zone", v.graspZone);
+  readNumbers(m, v, valveKeys(), where);
+  readBox(m, "grasp_zone", v.graspZone, where);
   m.finish();
-  if (v.initialAngle > v.range) throw m.error("initial_angle", "must be within range (" + core::formatNumber(v.range) + ")");
 }
 
 void readHotStab(YamlMap m, HotStabSpec& h, Locations& where) {
   m.read("pose", h.pMo);
   readMesh(m, "connector_mesh", h.connectorMesh, where);
   readMesh(m, "socket_mesh", h.socketMesh, where);
-  m.read("mass", h.mass, Bound::positive());
-  m.read("insertion_length", h.insertionLength, Bound::positive());
-  m.read("insertion_friction", h.insertionFriction, Bound::nonNegative());
-  m.read("detent_force", h.detentForce, Bound::nonNegative());
-  m.read("detent_travel", h.detentTravel, Bound::positive());
-  readBox(m, "grasp_zone", h.graspZone);
+  readNumbers(m, h, hotstabKeys(), where);
+  readBox(m, "grasp_zone", h.graspZone, where);
   m.finish();
-  if (h.detentTravel >= h.insertionLength) throw m.error("detent_travel", "must be shorter than insertion_length");
 }
 
 template <class F>
-void readList(YamlMap& parent, const std::string& key, F&& readEntry);
+void readList(YamlMap& parent, const std::string& key, Locations& where, F&& readEntry);
 
-// Obstacles: a list of {name, mesh, pose}; the names label collisions, so they must be unique.
+// Obstacles: a list of {name, mesh, pose}; the names label collisions (validate: unique).
 void readObstacles(YamlMap& m, PanelSpec& p, Locations& where) {
-  readList(m, "obstacles", [&](YamlMap& e) {
+  readList(m, "obstacles", where, [&](YamlMap& e) {
     ObstacleSpec o;
     e.require("name");
     e.require("mesh");
+    where[e.keyPath("name")] = e.location("name");
     e.read("name", o.name);
     e.read("pose", o.pMx);
     readMesh(e, "mesh", o.mesh, where);
-    static const char* builtIn[] = {"panel", "valve", "hotstab_connector", "hotstab_socket", "vehicle"};
-    for (const char* name : builtIn)
-      if (o.name == name) throw e.error("name", "'" + o.name + "' names a built-in body; choose another");
-    for (const auto& other : p.obstacles)
-      if (other.name == o.name) throw e.error("name", "'" + o.name + "' is used by an earlier obstacle");
     p.obstacles.push_back(o);
   });
 }
 
 void readPanel(YamlMap m, PanelSpec& p, Locations& where) {
+  note(m, where);
   m.read("pose", p.wMp);
   readMesh(m, "mesh", p.mesh, where);
   readValve(m.map("valve"), p.valve, where);
@@ -108,82 +113,60 @@ void readVehicle(YamlMap m, VehicleSpec& v, Locations& where) {
   m.readChoice<BaseMode>("mode", v.mode, {{"fixed", BaseMode::Fixed}, {"docked", BaseMode::Docked}});
   m.read("pose", v.wMa);
   readMesh(m, "mesh", v.mesh, where);
-  m.read("mass", v.mass, Bound::positive());
-  m.read("com", v.com);
-  m.read("inertia", v.inertia, Bound::positive());
-  m.read("added_mass", v.addedMass, Bound::nonNegative());
-  m.read("linear_damping_linear", v.linearDampingLinear, Bound::nonNegative());
-  m.read("linear_damping_rotational", v.linearDampingRotational, Bound::nonNegative());
-  m.read("quadratic_damping_linear", v.quadraticDampingLinear, Bound::nonNegative());
-  m.read("quadratic_damping_rotational", v.quadraticDampingRotational, Bound::nonNegative());
-  m.read("buoyancy_centre", v.buoyancyCentre);
-  m.read("pressure_centre", v.pressureCentre);
+  readNumbers(m, v, vehicleKeys(), where);
   YamlMap d = m.map("dock");
-  d.read("linear_stiffness", v.dock.linearStiffness, Bound::positive());
-  d.read("angular_stiffness", v.dock.angularStiffness, Bound::positive());
-  d.read("linear_damping", v.dock.linearDamping, Bound::nonNegative());
-  d.read("angular_damping", v.dock.angularDamping, Bound::nonNegative());
+  readNumbers(d, v.dock, dockKeys(), where);
   d.finish();
   m.finish();
 }
 
-void readGaussMarkov(YamlMap m, GaussMarkovSpec& g) {
-  m.read("mean", g.mean);
-  m.read("sigma", g.sigma, Bound::nonNegative());
-  m.read("mu", g.mu, Bound::positive());
-  m.read("min", g.min);
-  m.read("max", g.max);
+void readGaussMarkov(YamlMap m, GaussMarkovSpec& g, Locations& where) {
+  readNumbers(m, g, gaussMarkovKeys(), where);
   m.finish();
-  if (g.min > g.max) throw m.error("min", "must not exceed max");
-  if (g.mean < g.min || g.mean > g.max) throw m.error("mean", "must lie within [min, max]");
 }
 
-void readCurrent(YamlMap m, CurrentSpec& c) {
+void readCurrent(YamlMap m, CurrentSpec& c, Locations& where) {
   m.readChoice<CurrentModel>("model", c.model,
                              {{"none", CurrentModel::None}, {"constant", CurrentModel::Constant}, {"gauss_markov", CurrentModel::GaussMarkov}});
-  m.read("speed", c.speed, Bound::nonNegative());
-  m.read("heading", c.heading);
-  m.read("elevation", c.elevation, Bound::range(-M_PI / 2, M_PI / 2));
+  readNumbers(m, c, currentKeys(), where);
   YamlMap gm = m.map("gauss_markov");
-  readGaussMarkov(gm.map("speed"), c.gmSpeed);
-  readGaussMarkov(gm.map("heading"), c.gmHeading);
-  readGaussMarkov(gm.map("elevation"), c.gmElevation);
+  note(gm, where);
+  readGaussMarkov(gm.map("speed"), c.gmSpeed, where);
+  readGaussMarkov(gm.map("heading"), c.gmHeading, where);
+  readGaussMarkov(gm.map("elevation"), c.gmElevation, where);
   gm.finish();
   if (m.has("gauss_markov") && c.model != CurrentModel::GaussMarkov) {
     throw m.error("gauss_markov", "is given but model is not gauss_markov");
   }
   if (c.gmSpeed.min < 0.0) c.gmSpeed.min = 0.0;  // a speed is never negative
-  m.read("water_density", c.waterDensity, Bound::positive());
   m.finish();
 }
 
 // Lists of mappings (harmonics, sinusoids, table rows) are read entry by entry.
 template <class F>
-void readList(YamlMap& parent, const std::string& key, F&& readEntry) {
+void readList(YamlMap& parent, const std::string& key, Locations& where, F&& readEntry) {
   const YAML::Node list = parent.take(key);
   if (!list) return;
+  where[parent.keyPath(key)] = parent.location(key);
   if (!list.IsSequence()) throw parent.error(key, "expected a list");
   for (std::size_t i = 0; i < list.size(); ++i) {
     const std::string path = parent.keyPath(key) + "." + std::to_string(i);
     if (!list[i].IsMap()) throw core::InputError({parent.file(), list[i].Mark().line + 1}, path, "expected a mapping of keys to values");
     YamlMap entry(list[i], parent.file(), path);
+    note(entry, where);
     readEntry(entry);
     entry.finish();
   }
 }
 
-void readCurrentSection(YamlMap m, CurrentSpec& c) {
+void readCurrentSection(YamlMap m, CurrentSpec& c, Locations& where) {
   // Harmonics are a list; read them before the rest so finish() knows the key.
-  readList(m, "harmonics", [&](YamlMap& e) {
+  readList(m, "harmonics", where, [&](YamlMap& e) {
     HarmonicSpec h;
-    e.read("amplitude", h.amplitude, Bound::nonNegative());
-    e.read("period", h.period, Bound::positive());
-    e.read("phase", h.phase);
-    e.read("heading", h.heading);
-    e.read("elevation", h.elevation, Bound::range(-M_PI / 2, M_PI / 2));
+    readNumbers(e, h, harmonicKeys(), where);
     c.harmonics.push_back(h);
   });
-  readCurrent(m, c);
+  readCurrent(m, c, where);
 }
 
 int axisIndex(const YamlMap& e, const std::string& key, const std::string& word) {
@@ -193,27 +176,23 @@ int axisIndex(const YamlMap& e, const std::string& key, const std::string& word)
   throw e.error(key, "'" + word + "' is not one of: x, y, z, roll, pitch, yaw");
 }
 
-void readPerturbation(YamlMap m, PerturbationSpec& p) {
+void readPerturbation(YamlMap m, PerturbationSpec& p, Locations& where) {
+  note(m, where);
   m.readChoice<PerturbationKind>("kind", p.kind, {{"wrench", PerturbationKind::Wrench}, {"displacement", PerturbationKind::Displacement}});
-  readList(m, "sinusoids", [&](YamlMap& e) {
+  readList(m, "sinusoids", where, [&](YamlMap& e) {
     SinusoidSpec s;
     std::string axis = "x";
     e.require("axis");
     e.read("axis", axis);
     s.axis = axisIndex(e, "axis", axis);
-    e.read("amplitude", s.amplitude);
-    e.read("period", s.period, Bound::positive());
-    e.read("phase", s.phase);
+    readNumbers(e, s, sinusoidKeys(), where);
     p.sinusoids.push_back(s);
   });
-  readList(m, "table", [&](YamlMap& e) {
+  readList(m, "table", where, [&](YamlMap& e) {
     PerturbationSample row;
     e.require("t");
     e.require("values");
-    e.read("t", row.time, Bound::nonNegative());
-    e.read("values", row.values);
-    if (row.values.size() != 6) throw e.error("values", "expected 6 numbers (x y z roll pitch yaw), got " + std::to_string(row.values.size()));
-    if (!p.table.empty() && row.time <= p.table.back().time) throw e.error("t", "times must increase down the table");
+    readNumbers(e, row, perturbationRowKeys(), where);
     p.table.push_back(row);
   });
   m.finish();
@@ -239,7 +218,7 @@ bool sameFile(const std::filesystem::path& a, const std::filesystem::path& b) {
 
 // A list of one number per arm joint; `counted` says where the count comes from.
 void readPerJoint(YamlMap& m, const std::string& key, std::vector<double>& out, std::size_t n, const std::string& counted) {
-  m.read(key, out, Bound::positive());
+  m.read(key, out);
   if (m.has(key) && out.size() != n) {
     throw m.error(key, "expected " + std::to_string(n) + " numbers (" + counted + "), got " + std::to_string(out.size()));
   }
@@ -259,66 +238,39 @@ void readArm(YamlMap m, WorldSpec& w, Locations& where) {
   const std::size_t n = chain.dof();
   const std::string counted = "one per arm joint: " + jointCountSource(chain);
   m.read("mount", a.aMb);
-  for (const char* key : {"torque_limit", "torque_constant"}) where[m.keyPath(key)] = m.location(key);
+  // A key the file leaves out is located at the arm section (checkAgainstArm).
+  for (const char* key : {"torque_limit", "torque_constant", "jaw_open"}) where[m.keyPath(key)] = m.location(key);
+  readNumbers(m, a, armKeys(), where);  // all but the per-joint lists
   if (a.torqueLimit.empty()) a.torqueLimit = defaultTorqueLimits(chain);
   readPerJoint(m, "torque_limit", a.torqueLimit, n, counted);
   if (a.torqueConstant.empty()) a.torqueConstant = defaultTorqueConstants(a.torqueLimit);
   readPerJoint(m, "torque_constant", a.torqueConstant, n, counted);
-  m.read("jaw_torque_limit", a.jawTorqueLimit, Bound::positive());
-  where[m.keyPath("jaw_open")] = m.location("jaw_open");
-  m.read("jaw_open", a.jawOpenAngle, Bound::positive());
   completeArmDefaults(w, chain);  // the encoders' offsets and drifts, the preferred posture
   YamlMap e = m.map("encoders");
+  readNumbers(e, a.encoders, encoderKeys(), where);
   for (const char* key : {"offset", "drift"}) {
     where[e.keyPath(key)] = e.location(key);
     e.readUniform(key, key == std::string("offset") ? a.encoders.offset : a.encoders.drift, n, Bound::any(), counted);
   }
-  e.read("noise", a.encoders.noise, Bound::nonNegative());
-  e.read("resolution", a.encoders.resolution, Bound::nonNegative());
-  e.read("offset_time", a.encoders.offsetTime, Bound::nonNegative());
-  e.read("current_noise", a.encoders.currentNoise, Bound::nonNegative());
   e.finish();
   m.finish();
 }
 
-void readCamera(YamlMap m, CameraSpec& c) {
+void readCamera(YamlMap m, CameraSpec& c, Locations& where) {
   m.readChoice<CameraMount>("mount", c.mount, {{"arm_base", CameraMount::ArmBase}, {"vehicle", CameraMount::Vehicle}});
   m.read("pose", c.pose);
-  m.read("width", c.width, Bound{0.0, 10000.0, true});
-  m.read("height", c.height, Bound{0.0, 10000.0, true});
-  m.read("fx", c.fx, Bound::positive());
-  m.read("fy", c.fy, Bound::positive());
-  m.read("cx", c.cx);
-  m.read("cy", c.cy);
-  m.read("distortion", c.distortion);
-  if (c.distortion.size() != 4 && c.distortion.size() != 5 && c.distortion.size() != 8) {
-    throw m.error("distortion", "expected 4, 5 or 8 coefficients (OpenCV's k1 k2 p1 p2 [k3 [k4 k5 k6]])");
-  }
-  m.read("rate_hz", c.rateHz, Bound::positive());
+  readNumbers(m, c, cameraKeys(), where);
   m.finish();
 }
 
 void readMarker(YamlMap m, MarkerSpec& k, Locations& where) {
-  where[m.keyPath("attached_to")] = m.location("attached_to");
+  for (const char* key : {"attached_to", "object", "dictionary"}) where[m.keyPath(key)] = m.location(key);
   m.read("attached_to", k.attachedTo);
   m.read("object", k.object);
   m.read("pose", k.pose);
-  m.read("size", k.size, Bound::positive());
   m.read("dictionary", k.dictionary);
-  m.read("id", k.id, Bound::nonNegative());
-  m.read("quiet_zone", k.quietZone, Bound::nonNegative());
+  readNumbers(m, k, markerKeys(), where);
   m.finish();
-  if (k.attachedTo.empty()) throw m.error("attached_to", "missing: an arm link name or 'panel'");
-  if (!k.object.empty() && k.object != "valve" && k.object != "hotstab") throw m.error("object", "'" + k.object + "' is not one of: valve, hotstab");
-  if (!k.object.empty() && k.attachedTo != "panel") throw m.error("object", "only a marker attached to the panel locates a device");
-  static const char* dictionaries[] = {"DICT_4X4_50", "DICT_4X4_100", "DICT_5X5_50", "DICT_6X6_50", "DICT_ARUCO_ORIGINAL"};
-  bool known = false;
-  std::string names;
-  for (const char* d : dictionaries) {
-    known = known || k.dictionary == d;
-    names += std::string(names.empty() ? "" : ", ") + d;
-  }
-  if (!known) throw m.error("dictionary", "'" + k.dictionary + "' is not one of: " + names);
 }
 
 // Maps of named entries (cameras, markers): an entry with a default's name changes it.
@@ -336,153 +288,67 @@ void readNamed(YamlMap m, std::vector<T>& entries, F&& readEntry) {
   m.finish();
 }
 
-void readVision(YamlMap m, VisionSpec& v) {
+void readVision(YamlMap m, VisionSpec& v, Locations& where) {
   m.readChoice<VisionMode>("mode", v.mode, {{"image", VisionMode::Image}, {"corners", VisionMode::Corners}, {"ideal", VisionMode::Ideal}});
-  m.read("pixel_noise", v.pixelNoise, Bound::nonNegative());
-  m.read("pixel_noise_per_blur", v.pixelNoisePerBlur, Bound::nonNegative());
-  m.read("pixel_noise_near_limit", v.pixelNoiseNearLimit, Bound::nonNegative());
-  m.read("size_noise_near_limit", v.sizeNoiseNearLimit, Bound::nonNegative());
-  m.read("corner_bias", v.cornerBias, Bound::range(-3.0, 3.0));
-  m.read("corner_bias_per_blur", v.cornerBiasPerBlur, Bound::range(-3.0, 3.0));
-  m.read("min_marker_pixels", v.minMarkerPixels, Bound::nonNegative());
-  const Bound unit = Bound::range(0.0, 1.0);
+  readNumbers(m, v, visionKeys(), where);
   YamlMap w = m.map("water");
-  w.read("turbidity", v.water.turbidity, Bound::range(0.0, 20.0));
-  w.read("attenuation", v.water.attenuation, Bound::nonNegative());
-  w.read("veiling_light", v.water.veilingLight, unit);
-  w.read("backscatter", v.water.backscatter, Bound::nonNegative());
-  w.read("forward_scatter", v.water.forwardScatter, Bound::nonNegative());
+  readNumbers(w, v.water, waterKeys(), where);
   w.finish();
   YamlMap l = m.map("lamp");
-  l.read("intensity", v.lamp.intensity, Bound::nonNegative());
-  l.read("beam_angle", v.lamp.beamAngle, Bound{0.0, M_PI / 2, true});
-  l.read("reference_range", v.lamp.referenceRange, Bound::positive());
-  l.read("ambient", v.lamp.ambient, Bound::nonNegative());
+  readNumbers(l, v.lamp, lampKeys(), where);
   l.finish();
   YamlMap i = m.map("imaging");
-  i.read("read_noise", v.imaging.readNoise, Bound::nonNegative());
-  i.read("shot_noise", v.imaging.shotNoise, Bound::nonNegative());
-  i.read("focus_distance", v.imaging.focusDistance, Bound::positive());
-  i.read("defocus", v.imaging.defocus, Bound::nonNegative());
-  i.read("exposure", v.imaging.exposure, Bound::range(0.0, 1.0));
-  i.read("supersampling", v.imaging.supersampling, Bound::range(1.0, 8.0));
+  readNumbers(i, v.imaging, imagingKeys(), where);
   i.finish();
   YamlMap d = m.map("detector");
   d.readChoice<CornerRefinement>("corner_refinement", v.detector.refinement,
                                  {{"none", CornerRefinement::None}, {"subpix", CornerRefinement::Subpix},
                                   {"contour", CornerRefinement::Contour}, {"apriltag", CornerRefinement::AprilTag}});
-  d.read("subpix_window", v.detector.subpixWindow, Bound::range(1.0, 20.0));
-  d.read("threshold_window_min", v.detector.thresholdWindowMin, Bound::range(3.0, 99.0));
-  d.read("threshold_window_max", v.detector.thresholdWindowMax, Bound::range(3.0, 99.0));
-  d.read("threshold_window_step", v.detector.thresholdWindowStep, Bound::range(1.0, 99.0));
-  if (v.detector.thresholdWindowMax < v.detector.thresholdWindowMin) throw d.error("threshold_window_max", "must not be below threshold_window_min");
-  d.read("max_reprojection_error", v.detector.maxReprojectionError, Bound::positive());
-  d.read("max_view_angle", v.detector.maxViewAngle, Bound{0.0, M_PI / 2});
-  d.read("ambiguity_ratio", v.detector.ambiguityRatio, Bound::range(1.0, 1e6));
-  d.read("ambiguity_margin", v.detector.ambiguityMargin, Bound::nonNegative());
-  d.read("continuity_timeout", v.detector.continuityTimeout, Bound::nonNegative());
+  readNumbers(d, v.detector, detectorKeys(), where);
   d.finish();
   m.finish();
 }
 
 void readController(YamlMap m, ControllerSpec& c, Locations& where) {
-  m.read("cartesian_gain", c.cartesianGain, Bound::positive());
-  m.read("waypoint_tolerance", c.waypointTolerance, Bound::positive());
-  m.read("manipulation_tolerance", c.manipulationTolerance, Bound::positive());
-  m.read("push_tolerance", c.pushTolerance, Bound::positive());
-  m.read("stall_progress", c.stallProgress, Bound::positive());
-  m.read("stall_time", c.stallTime, Bound::positive());
-  m.read("waypoint_timeout", c.waypointTimeout, Bound::positive());
-  m.read("max_joint_velocity", c.maxJointVelocity, Bound::positive());
-  m.read("damping", c.damping, Bound::nonNegative());
-  m.read("null_space_gain", c.nullSpaceGain, Bound::nonNegative());
-  m.read("limit_margin", c.limitMargin, Bound::range(0.0, 0.5));
-  m.read("joint_gain", c.jointGain, Bound::positive());
-  m.read("path_tolerance", c.pathTolerance, Bound::positive());
-  m.read("path_timeout", c.pathTimeout, Bound::positive());
-  m.read("vkc_max_jump", c.vkcMaxJump, Bound::nonNegative());
-  m.read("vkc_blend", c.vkcBlend, Bound{0.0, 1.0, true});
-  m.read("initialise_timeout", c.initialiseTimeout, Bound::positive());
-  m.read("locate_time", c.locateTime, Bound::positive());
-  m.read("locate_sightings", c.locateSightings, Bound::range(1.0, 1e6));
-  m.read("locate_timeout", c.locateTimeout, Bound::positive());
-  m.read("track_object", c.trackObject);
-  m.read("gripper_settle_motion", c.gripperSettleMotion, Bound::positive());
-  m.read("gripper_settle_time", c.gripperSettleTime, Bound::positive());
-  m.read("gripper_timeout", c.gripperTimeout, Bound::positive());
   where[m.keyPath("preferred_posture")] = m.location("preferred_posture");
-  m.read("preferred_posture", c.preferredPosture);
+  readNumbers(m, c, controllerKeys(), where);
+  m.read("track_object", c.trackObject);
   m.read("visual_kinematic_controller", c.visualKinematicController);
   m.read("relocate_socket", c.relocateSocket);
   m.readChoice<ApproachMode>("approach", c.approach, {{"planned", ApproachMode::Planned}, {"direct", ApproachMode::Direct}});
   m.read("planner", c.planner);
-  m.read("planning_time", c.planningTime, Bound::positive());
   m.readChoice<ValveStopMode>("valve_stop", c.valveStop, {{"current", ValveStopMode::Current}, {"position", ValveStopMode::Position}});
-  m.read("wrist_velocity", c.wristVelocity, Bound::positive());
-  m.read("right_limit", c.rightLimit);
-  m.read("left_limit", c.leftLimit);
-  m.read("current_threshold", c.currentThreshold, Bound::positive());
-  m.read("current_ticks", c.currentTicks, Bound::range(1.0, 1e6));
-  m.read("current_delay", c.currentDelay, Bound::nonNegative());
-  m.read("turn_timeout_margin", c.turnTimeoutMargin, Bound::positive());
-  m.read("valve_gripper", c.valveGripper, Bound::range(0.0, 1.0));
-  m.read("hotstab_gripper", c.hotstabGripper, Bound::range(0.0, 1.0));
   m.finish();
-  if (c.leftLimit >= c.rightLimit) throw m.error("left_limit", "must be below right_limit");
 }
 
 void readTask(YamlMap m, TaskSpec& t, Locations& where) {
   where[m.keyPath("initial_posture")] = m.location("initial_posture");
-  m.read("initial_posture", t.initialPosture);
+  readNumbers(m, t, taskKeys(), where);
   YamlMap w = m.map("waypoints");
-  for (auto& wp : t.waypoints) w.read(wp.name, wp.offset, Bound::range(-0.5, 0.5));
+  note(w, where);
+  for (auto& wp : t.waypoints) {
+    if (w.has(wp.name)) where[w.keyPath(wp.name)] = w.location(wp.name);
+    w.read(wp.name, wp.offset);
+  }
   w.finish();
   m.finish();
 }
 
-void readPhysics(YamlMap m, PhysicsSpec& p) {
-  m.read("solver_iterations", p.solverIterations, Bound::range(1, 1000));
-  m.read("collision_margin", p.collisionMargin, Bound{0.0, 0.05, true});
-  m.read("contact_friction", p.contactFriction, Bound::nonNegative());
-  m.read("gravity", p.gravity, Bound::nonNegative());
-  m.read("arm_buoyancy", p.armBuoyancy, Bound::range(0.0, 1.0));
-  m.read("link_drag_coefficient", p.linkDragCoefficient, Bound::nonNegative());
-  m.read("added_mass_coefficient", p.addedMassCoefficient, Bound::nonNegative());
-  m.read("gripper_gain", p.gripperGain, Bound::positive());
-  m.read("grasp_min_torque", p.graspMinTorque, Bound::nonNegative());
-  m.read("grasp_max_force", p.graspMaxForce, Bound::positive());
-  m.read("grasp_angular_stiffness", p.graspAngularStiffness, Bound::positive());
-  m.read("grasp_angular_damping", p.graspAngularDamping, Bound::nonNegative());
-  m.read("grasp_max_torque", p.graspMaxTorque, Bound::positive());
+void readPhysics(YamlMap m, PhysicsSpec& p, Locations& where) {
+  readNumbers(m, p, physicsKeys(), where);
   m.readChoice<SocketModel>("socket", p.socket, {{"contact", SocketModel::Contact}, {"capture", SocketModel::Capture}});
-  m.read("capture_radius", p.captureRadius, Bound::positive());
-  m.read("capture_angle", p.captureAngle, Bound{0.0, M_PI / 2, true});
   m.finish();
 }
 
 void readRoot(YamlMap root, WorldSpec& w, DeviationSpec& deviations, Locations& where) {
   root.read("name", w.name);
   YamlMap rates = root.map("rates");
-  rates.read("physics_hz", w.rates.physicsHz, Bound::range(100.0, 100000.0));
-  rates.read("control_hz", w.rates.controlHz, Bound::positive());
+  readNumbers(rates, w.rates, ratesKeys(), where);
   rates.finish();
-  if (w.rates.controlHz > w.rates.physicsHz) throw rates.error("control_hz", "must not exceed physics_hz");
-  YamlMap panel = root.map("panel");
-  readPanel(panel, w.panel, where);
-  if (w.panel.valve.stemInertia < w.panel.valve.viscousFriction / w.rates.physicsHz) {
-    YamlMap valve = panel.map("valve");
-    throw valve.error(valve.has("stem_inertia") ? "stem_inertia" : "viscous_friction",
-                      "the valve's stem_inertia must be at least viscous_friction / rates.physics_hz (" +
-                          core::formatNumber(w.panel.valve.viscousFriction / w.rates.physicsHz) + " kg·m²) for the step to resolve it");
-  }
+  readPanel(root.map("panel"), w.panel, where);
   readVehicle(root.map("vehicle"), w.vehicle, where);
-  readCurrentSection(root.map("current"), w.current);
-  YamlMap perturbation = root.map("perturbation");
-  readPerturbation(perturbation, w.perturbation);
-  if (w.perturbation.kind == PerturbationKind::Wrench && w.perturbation.active() && w.vehicle.mode == BaseMode::Fixed) {
-    throw perturbation.error(w.perturbation.sinusoids.empty() ? "table" : "sinusoids",
-                             "a wrench cannot move a fixed vehicle: set vehicle.mode: docked, or perturbation.kind: displacement");
-  }
+  readCurrentSection(root.map("current"), w.current, where);
+  readPerturbation(root.map("perturbation"), w.perturbation, where);
   root.readChoice<SensorsMode>("sensors", w.sensors, {{"realistic", SensorsMode::Realistic}, {"ideal", SensorsMode::Ideal}});
   readArm(root.map("arm"), w, where);
   if (w.sensors == SensorsMode::Ideal) {
@@ -491,20 +357,20 @@ void readRoot(YamlMap root, WorldSpec& w, DeviationSpec& deviations, Locations& 
       if (encoders.has(key)) throw encoders.error(key, "is given but sensors is ideal (noiseless): leave one of them out");
     }
   }
-  readNamed(root.map("cameras"), w.cameras, [](YamlMap m, CameraSpec& c) { readCamera(std::move(m), c); });
+  readNamed(root.map("cameras"), w.cameras, [&](YamlMap m, CameraSpec& c) { readCamera(std::move(m), c, where); });
   readNamed(root.map("markers"), w.markers, [&](YamlMap m, MarkerSpec& k) { readMarker(std::move(m), k, where); });
-  readVision(root.map("vision"), w.vision);
+  readVision(root.map("vision"), w.vision, where);
   readController(root.map("controller"), w.controller, where);
   YamlMap tasks = root.map("tasks");
   readTask(tasks.map("valve"), w.tasks.valve, where);
   readTask(tasks.map("hotstab"), w.tasks.hotstab, where);
   tasks.finish();
   YamlMap referee = root.map("referee");
-  referee.read("valve_tolerance", w.referee.valveTolerance, Bound::positive());
-  referee.read("joint_limit_tolerance", w.referee.jointLimitTolerance, Bound::nonNegative());
+  readNumbers(referee, w.referee, refereeKeys(), where);
   referee.finish();
-  readPhysics(root.map("physics"), w.physics);
-  // Last: deviations name the markers and cameras read above.
+  readPhysics(root.map("physics"), w.physics, where);
+  // Deviations name the markers and cameras read above, and their checks need those valid.
+  validate(w, where);
   readDeviations(root.map("deviations"), w, deviations, where);
   root.finish();
 }
@@ -647,6 +513,7 @@ std::shared_ptr<const World> loadWorld(const std::filesystem::path& file, const 
 }
 
 std::shared_ptr<const World> compileWorld(WorldSpec nominal, DeviationSpec deviations) {
+  validate(nominal);  // a file's spec was validated as it was read, located at its lines
   LoadCache once;
   return compile(std::move(nominal), std::move(deviations), {}, once);
 }
