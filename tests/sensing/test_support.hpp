@@ -1,6 +1,7 @@
 #pragma once
-// Shared fixtures of the sensing tests: worlds built in code, and true states placing a marker
-// where a test wants it relative to the camera.
+// Shared fixtures of the sensing tests: worlds built in code (compileWorld validates them as a
+// world file is: model/validate.hpp), and true states placing a marker where a test wants it
+// relative to the camera.
 #include <filesystem>
 #include <memory>
 
