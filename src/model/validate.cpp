@@ -1,5 +1,6 @@
 #include "model/validate.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <type_traits>
 
@@ -91,8 +92,10 @@ void checkCurrent(const Checker& c, const CurrentSpec& current) {
                                 {"heading", &current.gmHeading},
                                 {"elevation", &current.gmElevation}}) {
     const std::string key = std::string("current.gauss_markov.") + name;
-    if (g->min > g->max) c.fail(key + ".min", "must not exceed max");
-    if (g->mean < g->min || g->mean > g->max) c.fail(key + ".mean", "must lie within [min, max]");
+    // A speed is never negative: compiling raises a lower min to 0, so the checks use that.
+    const double min = g == &current.gmSpeed ? std::max(g->min, 0.0) : g->min;
+    if (min > g->max) c.fail(key + ".min", "must not exceed max");
+    if (g->mean < min || g->mean > g->max) c.fail(key + ".mean", "must lie within [min, max]");
   }
 }
 

@@ -138,7 +138,6 @@ void readCurrent(YamlMap m, CurrentSpec& c, Locations& where) {
   if (m.has("gauss_markov") && c.model != CurrentModel::GaussMarkov) {
     throw m.error("gauss_markov", "is given but model is not gauss_markov");
   }
-  if (c.gmSpeed.min < 0.0) c.gmSpeed.min = 0.0;  // a speed is never negative
   m.finish();
 }
 
@@ -456,6 +455,7 @@ void checkAgainstArm(const WorldSpec& w, const ArmModel& arm, const Locations& w
 
 
 std::shared_ptr<const World> compile(WorldSpec nominal, DeviationSpec deviations, const Locations& where, LoadCache& files) {
+  nominal.current.gmSpeed.min = std::max(nominal.current.gmSpeed.min, 0.0);  // a speed is never negative
   if (nominal.sensors == SensorsMode::Ideal) {
     nominal.arm.encoders.noise = 0.0;
     nominal.arm.encoders.resolution = 0.0;

@@ -79,6 +79,8 @@ TEST(Validate, RulesBetweenKeysHoldForASpec) {
   expect([](model::WorldSpec& w) { w.panel.obstacles = {{"vehicle", {}, {}}}; },
          "panel.obstacles.0.name: 'vehicle' names a built-in body; choose another");
   expect([](model::WorldSpec& w) { w.current.gmHeading.mean = 2e9; }, "current.gauss_markov.heading.mean: must lie within [min, max]");
+  // A speed's min below 0 counts as 0 (compiling raises it), for a spec as for a file.
+  expect([](model::WorldSpec& w) { w.current.gmSpeed.mean = -0.1; }, "current.gauss_markov.speed.mean: must lie within [min, max]");
   expect([](model::WorldSpec& w) { w.perturbation.sinusoids = {{7, 1.0, 5.0, 0.0}}; },
          "perturbation.sinusoids.0.axis: must be one of x, y, z, roll, pitch, yaw (0 to 5), got 7");
   expect([](model::WorldSpec& w) { w.perturbation.table = {{0.0, {1.0, 2.0}}}; },

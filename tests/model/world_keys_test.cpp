@@ -1,6 +1,6 @@
 // Every number key of the table, made to break its bound once in a world file and once in a spec
 // built in code: both are refused at the same key path for the same reason, and the file's error
-// names its line. A key the reader skipped, an element the two sides count differently, or a
+// names the key's line. A key the reader skipped, an element the two sides count differently, or a
 // file route that bypassed the validator would each fail here.
 #include "model/world_keys.hpp"
 
@@ -8,6 +8,8 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
+#include <sstream>
 #include <type_traits>
 
 #include "core/error.hpp"
@@ -70,6 +72,37 @@ YAML::Node yamlValue(const T& value, double v) {
   }
 }
 
+// The line of the key at `keyPath` ("current.harmonics.0.period") in a parsed file, and that of
+// the first key of its mapping (where an error about the mapping points).
+std::pair<int, int> lineOf(YAML::Node node, const std::string& keyPath) {
+  std::pair<int, int> lines{0, 0};
+  std::stringstream parts(keyPath);
+  for (std::string part; std::getline(parts, part, '.');) {
+    if (node.IsSequence()) {
+      node.reset(node[std::stoul(part)]);
+      continue;
+    }
+    lines.second = node.begin()->first.Mark().line + 1;
+    for (const auto& kv : node) {
+      if (kv.first.Scalar() != part) continue;
+      lines.first = kv.first.Mark().line + 1;
+      node.reset(kv.second);
+      break;
+    }
+  }
+  return lines;
+}
+
+// Every mapping in block style, one key a line, so that each key has a line of its own.
+void blockStyle(YAML::Node node) {
+  if (node.IsMap()) node.SetStyle(YAML::EmitterStyle::Block);
+  if (node.IsMap()) {
+    for (auto kv : node) blockStyle(kv.second);
+  } else if (node.IsSequence()) {
+    for (auto item : node) blockStyle(item);
+  }
+}
+
 struct Refusal {
   std::string what, keyPath, reason;
 };
@@ -95,7 +128,16 @@ TEST(WorldKeys, EveryBoundAFileGetsAlsoHoldsForASpecBuiltInCode) {
   ASSERT_EQ(base.current.harmonics.size(), 1u);
   ASSERT_EQ(base.panel.obstacles.size(), 1u);
 
-  int keys = 0, bounded = 0;
+  // A number key of each section, with its value: written before the broken key, so that the
+  // broken key is not the first of its mapping and a file error must name its own line.
+  std::map<std::string, std::pair<std::string, double>> firstOfSection;
+  model::visitNumberKeys(base, [&](const std::string& key, const core::Bound&, const auto& value) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(value)>, double> || std::is_same_v<std::decay_t<decltype(value)>, int>) {
+      firstOfSection.emplace(key.substr(0, key.rfind('.')), std::pair{key, static_cast<double>(value)});
+    }
+  });
+
+  int keys = 0, bounded = 0, ownLine = 0;
   model::visitNumberKeys(base, [&](const std::string& key, const core::Bound& bound, const auto& value) {
     using T = std::decay_t<decltype(value)>;
     if constexpr (std::is_same_v<T, std::vector<double>>) {
@@ -110,6 +152,10 @@ TEST(WorldKeys, EveryBoundAFileGetsAlsoHoldsForASpecBuiltInCode) {
     }
 
     YAML::Node doc = YAML::LoadFile(baseFile.string());
+    blockStyle(doc);
+    if (const auto it = firstOfSection.find(key.substr(0, key.rfind('.'))); it != firstOfSection.end() && it->second.first != key) {
+      core::setByPath(doc, it->second.first, YAML::Node(it->second.second));
+    }
     core::setByPath(doc, key, yamlValue(value, v));
     const auto file = dir / "broken.yaml";
     YAML::Emitter out;
@@ -128,10 +174,10 @@ TEST(WorldKeys, EveryBoundAFileGetsAlsoHoldsForASpecBuiltInCode) {
     EXPECT_EQ(fromSpec.what, fromSpec.keyPath + ": " + fromSpec.reason);
     EXPECT_EQ(fromFile.keyPath, fromSpec.keyPath) << fromFile.what;
     EXPECT_EQ(fromFile.reason, fromSpec.reason) << fromFile.what;
-    const std::string located = file.string() + ":";
-    EXPECT_EQ(fromFile.what.rfind(located, 0), 0u) << fromFile.what;
-    EXPECT_TRUE(fromFile.what.size() > located.size() && std::isdigit(static_cast<unsigned char>(fromFile.what[located.size()])))
-        << "no line: " << fromFile.what;
+    const auto [line, mappingLine] = lineOf(YAML::LoadFile(file.string()), key);
+    ownLine += line != mappingLine;
+    const std::string located = file.string() + ":" + std::to_string(line) + ": ";
+    EXPECT_EQ(fromFile.what.rfind(located, 0), 0u) << "not at " << located << ": " << fromFile.what;
     // The reason is the table's bound, and names the value.
     if (std::isfinite(v)) {
       EXPECT_EQ(fromSpec.reason, bound.violation(v));
@@ -141,6 +187,7 @@ TEST(WorldKeys, EveryBoundAFileGetsAlsoHoldsForASpecBuiltInCode) {
   // would shrink these.
   EXPECT_GE(keys, 179);
   EXPECT_GE(bounded, 151);
+  EXPECT_GE(ownLine, 145);  // keys whose line differs from their mapping's: the location is the key's own
 }
 
 TEST(WorldKeys, TheDefaultSpecMeetsEveryBound) {
