@@ -78,7 +78,7 @@ nlohmann::json studyEntry(const StudyTrial& t, const trial::TrialResult* result,
     row.status = study::TrialStatus::Error;
     row.error = error;
   }
-  row.wallTime = core::formatNumber(wallTime);
+  row.wallTime = wallTime;
   std::string line = study::formatRow(row);
   const std::vector<std::string> fields = study::splitCsvLine(line);
   nlohmann::json entry = {{"dir", t.dir.string()}, {"trial", t.index}, {"row", nlohmann::json::object()}};

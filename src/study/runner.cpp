@@ -66,15 +66,6 @@ std::string crashedRow(const StudySpec& spec, std::uint64_t index, const Sample&
   return formatRow(row);
 }
 
-std::string withWallTime(const std::string& line, double seconds) {
-  // The wall time is the row's last field; the child cannot know its own full cost.
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.3f", seconds);
-  std::string out = line;
-  if (!out.empty() && out.back() == '\n') out.pop_back();
-  return out + buffer + "\n";
-}
-
 class Progress {
  public:
   Progress(bool on, int total) : on_(on), total_(total), start_(Clock::now()), tty_(::isatty(2)) {}
@@ -176,6 +167,7 @@ RunSummary runTrials(const StudySpec& spec, const std::vector<std::uint64_t>& pe
   if (options.threads < 1) throw core::InputError({}, "--threads", "must be at least 1");
   const std::filesystem::path csv = options.out / "trials.csv";
   RunSummary summary;
+  const RowLayout layout = RowLayout::of(spec);
   Progress progress(options.progress, static_cast<int>(pending.size()));
   progress.update(0, 0);
   const int fd = ::open(csv.c_str(), O_WRONLY | O_APPEND);
@@ -238,8 +230,10 @@ RunSummary runTrials(const StudySpec& spec, const std::vector<std::uint64_t>& pe
       const double wall = std::chrono::duration<double>(Clock::now() - c.started).count();
       const bool complete = !c.output.empty() && c.output.back() == '\n';
       const std::string line = complete ? c.output : crashedRow(spec, c.index, c.sample, status);
-      const TrialRow row = parseRow(spec, line);
-      append(withWallTime(line, wall));
+      // The wall time is the parent's to write: the child cannot know its own full cost.
+      TrialRow row = parseRow(layout, line);
+      row.wallTime = wall;
+      append(formatRow(row));
       ++summary.ran;
       if (row.status != TrialStatus::Ok) ++summary.failed;
       progress.update(summary.ran, summary.failed);

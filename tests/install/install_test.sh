@@ -36,7 +36,14 @@ grep -q "^valve: success after " run_valve.out
 status=0
 "$examples/check_trajectory/check_trajectory" >check.out || status=$?
 cat check.out
-[ "$status" -eq 1 ] && grep -q "^sweep: collision at t = .*–valve, penetration .* (between samples)$" check.out
+# (one test per line: under set -e a failing test before && would not stop the script)
+[ "$status" -eq 1 ]
+grep -q "^sweep: collision at t = .*–valve, penetration .* (between samples)$" check.out
+
+"$examples/run_study/run_study" >run_study.out || { cat run_study.out >&2; echo "install_test: run_study failed" >&2; exit 1; }
+cat run_study.out
+grep -q "^4 trials ran, " run_study.out
+grep -q "^current.speed = 0: 2 of 2 succeeded" run_study.out
 
 # The installed CLI and Python module find the same data.
 "$prefix/bin/panelsim" info >info.out

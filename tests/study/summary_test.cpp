@@ -6,6 +6,8 @@
 #include <nlohmann/json.hpp>
 
 #include "study/study_support.hpp"
+#include "study/summary_json.hpp"
+#include "study/summary_markdown.hpp"
 
 using namespace panelsim;
 
@@ -102,4 +104,51 @@ TEST(Summary, TheHotStabsInsertionForcePerLevelWhereTheRowsHaveIt) {
   const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("Hot-stab insertion force"), std::string::npos);
   EXPECT_NE(text.find("hotstab insertion force median (N)"), std::string::npos);
+}
+
+// Two ways to the same summary: each shipped study's summary.json and summary.md were written by
+// `panelsim study`; aggregating its rows again gives the same text.
+TEST(Summary, EachShippedStudysSummaryIsWhatItsRowsGive) {
+  int studies = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(test::sourceDir() / "results")) {
+    const auto dir = entry.path();
+    if (!std::filesystem::exists(dir / "summary.json") || !std::filesystem::exists(dir / "trials.csv")) continue;
+    ++studies;
+    // The replay commands name the folder as the study's command line did.
+    const study::StudySummary s = study::summarize(study::readMeta(dir / "study.json"), study::readTrials(dir / "trials.csv"),
+                                                   std::filesystem::path("results") / dir.filename());
+    std::ifstream json(dir / "summary.json"), md(dir / "summary.md");
+    const std::string shippedJson((std::istreambuf_iterator<char>(json)), std::istreambuf_iterator<char>());
+    const std::string shippedMd((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(study::summaryJson(s).dump(2) + "\n", shippedJson) << dir;
+    EXPECT_EQ(study::summaryMarkdown(s), shippedMd) << dir;
+  }
+  EXPECT_GE(studies, 4);
+}
+
+TEST(Summary, ATrialThatThrewFailsEveryTaskTheStudyRan) {
+  const auto dir = test::freshDir("summary_error");
+  const std::string header =
+      "index,seed,status,error,valve_success,valve_failed_phase,valve_reason,valve_duration_s,valve_ee_error_m,valve_target_error_m,"
+      "hotstab_success,hotstab_failed_phase,hotstab_reason,hotstab_duration_s,hotstab_ee_error_m,hotstab_target_error_m,"
+      "hotstab_insertion_force_n,simulated_time_s,wall_time_s";
+  writeFolder(dir, "[]", header,
+              {"0,1,ok,,1,,,10,0.005,0.004,1,,,30,0.006,0.003,80,40,1.0", "1,2,error,\"loading: no such file, 3 tries\",,,,,,,,,,,,,,,0.1"});
+  const study::StudySummary s = study::summarize(study::readMeta(dir / "study.json"), study::readTrials(dir / "trials.csv"), dir);
+  ASSERT_EQ(s.tasks, (std::vector<std::string>{"valve", "hotstab"}));
+  EXPECT_EQ(s.overall.trials.n, 2);
+  for (const study::TaskSummary& t : s.overall.tasks) {
+    EXPECT_EQ(t.success.n, 2) << t.task;
+    EXPECT_EQ(t.success.successes, 1) << t.task;
+    EXPECT_EQ(t.eeError.n, 1) << t.task;
+  }
+  ASSERT_TRUE(s.overall.tasks[1].insertionForce.has_value());
+  EXPECT_EQ(s.overall.tasks[1].insertionForce->max, 80.0);
+  EXPECT_FALSE(s.overall.tasks[0].insertionForce.has_value());
+  ASSERT_EQ(s.failures.size(), 1u);
+  EXPECT_EQ(s.failures[0].task, "-");
+  EXPECT_EQ(s.failures[0].phase, "error");
+  EXPECT_EQ(s.failures[0].reason, "loading: no such file, 3 tries");
+  EXPECT_EQ(s.failures[0].trials, (std::vector<std::uint64_t>{1}));
+  EXPECT_TRUE(s.factors.empty());
 }

@@ -1,0 +1,6 @@
+cmake_minimum_required(VERSION 3.22)
+project(run_study LANGUAGES CXX)
+find_package(panelsim 0.1 REQUIRED)
+add_executable(run_study run_study.cpp)
+target_compile_features(run_study PRIVATE cxx_std_17)
+target_link_libraries(run_study PRIVATE panelsim::panelsim)
