@@ -1,6 +1,7 @@
 // panelsim.run and what it returns: the outcome, the phases, the waypoint errors and contacts as
 // Python objects (the fields of `panelsim run`'s trial.json), the timeseries as numpy arrays (the
 // columns of its timeseries.csv), with no file in between.
+#include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
@@ -36,6 +37,8 @@ void bindRun(py::module_& m) {
       .def_readonly("failed_phase", &TaskOutcome::failedPhase, "the phase that failed ('referee' when every phase passed but the truth says not done); empty on success")
       .def_readonly("reason", &TaskOutcome::reason, "why it failed; empty on success")
       .def_readonly("duration", &TaskOutcome::duration, "s of simulated time")
+      .def_readonly("peak_insertion_force", &TaskOutcome::peakInsertionForce,
+                    "N, the hot-stab's: the socket's largest push back along its axis (0 for the valve); trial.json's insertion_force_n")
       .def("__repr__", [](const TaskOutcome& t) { return "<TaskOutcome " + t.task + (t.success ? " success>" : " failed at " + t.failedPhase + ": " + t.reason + ">"); });
   py::class_<PhaseRecord>(m, "Phase", "One step of the procedure (the paper's flow chart), in the order run.")
       .def_readonly("task", &PhaseRecord::task)
@@ -55,6 +58,11 @@ void bindRun(py::module_& m) {
       .def_readonly("time", &sim::Contact::time, "s")
       .def_readonly("pair", &sim::Contact::pair, "the link pair, 'part3–panel'")
       .def_property_readonly("point", [](const sim::Contact& c) { return std::vector<double>{c.wPoint.x(), c.wPoint.y(), c.wPoint.z()}; }, "m, world frame");
+  py::class_<mission::ObjectBelief>(m, "ObjectBelief", "Where the robot believed a task's object was, from a time on (trial.json's object_beliefs).")
+      .def_readonly("task", &mission::ObjectBelief::task)
+      .def_readonly("time", &mission::ObjectBelief::time, "s of simulated time, from which the robot held this belief")
+      .def_property_readonly("bMo", [](const mission::ObjectBelief& b) { return Eigen::Matrix4d(b.bMo.matrix()); },
+                             "4×4 homogeneous transform of the object in the arm's base frame (m), as the robot believed it");
   py::class_<RunResult>(m, "RunResult", "One intervention: what `panelsim run` writes to trial.json and timeseries.csv.")
       .def_property_readonly("success", [](const RunResult& r) { return r.trial.success(); }, "every task run succeeded")
       .def_property_readonly("seed", [](const RunResult& r) { return r.trial.seed; })
@@ -63,6 +71,8 @@ void bindRun(py::module_& m) {
       .def_property_readonly("phases", [](const RunResult& r) { return r.trial.phases; }, "list of Phase, in order")
       .def_property_readonly("waypoint_errors", [](const RunResult& r) { return r.trial.waypointErrors; }, "list of WaypointError")
       .def_property_readonly("contacts", [](const RunResult& r) { return r.trial.contacts; }, "list of Contact")
+      .def_property_readonly("object_beliefs", [](const RunResult& r) { return r.trial.objectBeliefs; },
+                             "list of ObjectBelief: where the robot believed each task's object was, from each time on")
       .def_readonly("timeseries", &RunResult::timeseries,
                     "dict of numpy arrays, one per column of timeseries.csv (README, `panelsim run` outputs), a value per control tick:\n"
                     "time, task, phase, true_<joint>, est_<joint>, cmd_<joint>, ..., target_z_m. task, phase and grasp are arrays of str;\n"

@@ -102,3 +102,24 @@ def test_help_answers_what_the_readme_table_does():
     for word in ("task:", "seed:", "vision:", "vkc:", "time_limit:", "timeseries", "panelsim.InputError"):
         assert word in doc
     assert "believed_object_" in panelsim.RunResult.timeseries.__doc__
+
+
+def test_object_beliefs_are_trial_jsons(valve, cli_valve):
+    trial, _ = cli_valve
+    assert len(valve.object_beliefs) == len(trial["object_beliefs"]) > 0
+    for mine, written in zip(valve.object_beliefs, trial["object_beliefs"]):
+        assert mine.task == written["task"] == "valve"
+        assert mine.time == pytest.approx(written["time_s"], abs=1e-9)
+        assert mine.bMo.shape == (4, 4)
+        assert list(mine.bMo[3]) == [0.0, 0.0, 0.0, 1.0]
+        assert list(mine.bMo[:3, 3]) == pytest.approx(written["bMo"]["xyz"], abs=1e-12)
+
+
+def test_the_hotstabs_peak_insertion_force_is_trial_jsons(tmp_path):
+    mine = panelsim.run(panelsim.load_world("worlds/tank.yaml"), task="hotstab", seed=1)
+    r = run_cli("run", "worlds/tank.yaml", "--task", "hotstab", "--seed", "1", "--no-replay", "--out", tmp_path)
+    assert r.returncode == 0, r.stderr
+    with open(tmp_path / "trial.json") as f:
+        written = json.load(f)["tasks"][0]
+    assert mine.tasks[0].peak_insertion_force > 0
+    assert mine.tasks[0].peak_insertion_force == pytest.approx(written["insertion_force_n"], abs=1e-9)
