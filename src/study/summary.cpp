@@ -54,8 +54,8 @@ Outcome outcomeOf(const std::vector<std::string>& tasks, const Rows& rows) {
       if (c.targetError) target.push_back(*c.targetError);
       if (task == "hotstab" && row->insertionForce) force.push_back(*row->insertionForce);
     }
-    TaskSummary t{task, rateOf(k, n), distributionOf(ee), distributionOf(target), std::nullopt};
-    if (task == "hotstab") t.insertionForce = distributionOf(force);
+    TaskSummary t{task, rateOf(k, n), spreadOf(ee), spreadOf(target), std::nullopt};
+    if (task == "hotstab") t.insertionForce = spreadOf(force);
     out.tasks.push_back(std::move(t));
   }
   return out;
@@ -170,7 +170,7 @@ const std::regex& numberPattern() {
 
 Rate rateOf(int successes, int n) { return {n, successes, n ? static_cast<double>(successes) / n : 0.0, wilson(successes, n)}; }
 
-Distribution distributionOf(const std::vector<double>& v) {
+Spread spreadOf(const std::vector<double>& v) {
   if (v.empty()) return {};
   double sum = 0;
   for (double x : v) sum += x;

@@ -35,17 +35,17 @@ struct Rate {
 Rate rateOf(int successes, int n);
 
 // A sample's mean, median, 90th percentile and largest value; n = 0 has none of them.
-struct Distribution {
+struct Spread {
   int n = 0;
   double mean = 0.0, median = 0.0, p90 = 0.0, max = 0.0;
 };
-Distribution distributionOf(const std::vector<double>& values);
+Spread spreadOf(const std::vector<double>& values);
 
 struct TaskSummary {
   std::string task;
   Rate success;                          // over the trials where the task ran
-  Distribution eeError, targetError;     // m
-  std::optional<Distribution> insertionForce;  // N; the hot-stab's only
+  Spread eeError, targetError;           // m
+  std::optional<Spread> insertionForce;  // N; the hot-stab's only
 };
 
 // Some trials' success (every task succeeded) and each task's.

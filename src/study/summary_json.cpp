@@ -9,7 +9,7 @@ using nlohmann::json;
 
 json rateJson(const Rate& r) { return {{"n", r.n}, {"successes", r.successes}, {"rate", r.rate}, {"wilson95", {r.wilson95.low, r.wilson95.high}}}; }
 
-json distributionJson(const Distribution& d) {
+json distributionJson(const Spread& d) {
   if (d.n == 0) return {{"n", 0}};
   return {{"n", d.n}, {"mean", d.mean}, {"median", d.median}, {"p90", d.p90}, {"max", d.max}};
 }

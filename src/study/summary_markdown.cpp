@@ -16,13 +16,13 @@ std::string percent(const Rate& r) {
 }
 
 // A value of a distribution, scaled (1000: m as mm), "-" for an empty one.
-std::string value(const Distribution& d, double Distribution::*which, double scale = 1.0) {
+std::string value(const Spread& d, double Spread::*which, double scale = 1.0) {
   if (d.n == 0) return "-";
   char b[32];
   std::snprintf(b, sizeof b, "%.1f", scale * (d.*which));
   return b;
 }
-std::string millimetres(const Distribution& d, double Distribution::*which) { return value(d, which, 1000.0); }
+std::string millimetres(const Spread& d, double Spread::*which) { return value(d, which, 1000.0); }
 
 const TaskSummary* taskOf(const Outcome& o, const std::string& task) {
   const auto it = std::find_if(o.tasks.begin(), o.tasks.end(), [&](const TaskSummary& t) { return t.task == task; });
@@ -41,9 +41,9 @@ void factorTable(std::ostringstream& md, const StudySummary& s, const FactorSumm
   for (const Level& level : factor.levels) {
     md << "| " << level.label() << " | " << level.outcome.trials.n << " | " << percent(level.outcome.trials) << " |";
     for (const TaskSummary& t : level.outcome.tasks) {
-      md << " " << percent(t.success) << " | " << millimetres(t.eeError, &Distribution::median) << " | "
-         << millimetres(t.targetError, &Distribution::median) << " |";
-      if (t.insertionForce && forces) md << " " << value(*t.insertionForce, &Distribution::median) << " |";
+      md << " " << percent(t.success) << " | " << millimetres(t.eeError, &Spread::median) << " | "
+         << millimetres(t.targetError, &Spread::median) << " |";
+      if (t.insertionForce && forces) md << " " << value(*t.insertionForce, &Spread::median) << " |";
     }
     md << "\n";
   }
@@ -67,8 +67,8 @@ void byControllerTable(std::ostringstream& md, const StudySummary& s, const Fact
         continue;
       }
       const TaskSummary* errors = s.tasks.empty() ? nullptr : taskOf(it->outcome, s.tasks.front());
-      md << " " << percent(it->outcome.trials) << " | " << (errors ? millimetres(errors->eeError, &Distribution::median) : "-") << " | "
-         << (errors ? millimetres(errors->targetError, &Distribution::median) : "-") << " |";
+      md << " " << percent(it->outcome.trials) << " | " << (errors ? millimetres(errors->eeError, &Spread::median) : "-") << " | "
+         << (errors ? millimetres(errors->targetError, &Spread::median) : "-") << " |";
     }
     md << "\n";
   }
@@ -85,14 +85,14 @@ std::string summaryMarkdown(const StudySummary& s) {
   md << "| task | success | ee error median | ee error p90 | target error median |\n|---|---|---|---|---|\n";
   md << "| all (trial) | " << percent(s.overall.trials) << " | | | |\n";
   for (const TaskSummary& t : s.overall.tasks) {
-    md << "| " << t.task << " | " << percent(t.success) << " | " << millimetres(t.eeError, &Distribution::median) << " | "
-       << millimetres(t.eeError, &Distribution::p90) << " | " << millimetres(t.targetError, &Distribution::median) << " |\n";
+    md << "| " << t.task << " | " << percent(t.success) << " | " << millimetres(t.eeError, &Spread::median) << " | "
+       << millimetres(t.eeError, &Spread::p90) << " | " << millimetres(t.targetError, &Spread::median) << " |\n";
   }
   const bool forces = s.hasInsertionForces();
   if (forces) {
-    const Distribution& f = *taskOf(s.overall, "hotstab")->insertionForce;
-    md << "\nHot-stab insertion force, the socket's largest push back along its axis in each trial (N): median " << value(f, &Distribution::median)
-       << ", p90 " << value(f, &Distribution::p90) << ", max " << value(f, &Distribution::max) << ".\n";
+    const Spread& f = *taskOf(s.overall, "hotstab")->insertionForce;
+    md << "\nHot-stab insertion force, the socket's largest push back along its axis in each trial (N): median " << value(f, &Spread::median)
+       << ", p90 " << value(f, &Spread::p90) << ", max " << value(f, &Spread::max) << ".\n";
   }
   std::string fixed;
   for (const FactorSummary& f : s.factors)

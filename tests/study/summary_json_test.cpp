@@ -14,8 +14,8 @@ study::StudySummary oneLevel() {
   s.statuses = {{"ok", 3}, {"failed", 1}};
   s.tasks = {"valve", "hotstab"};
   s.overall.trials = study::rateOf(3, 4);
-  s.overall.tasks = {{"valve", study::rateOf(4, 4), study::distributionOf({0.001, 0.002, 0.003, 0.004}), study::distributionOf({}), std::nullopt},
-                     {"hotstab", study::rateOf(3, 4), study::distributionOf({}), study::distributionOf({}), study::distributionOf({})}};
+  s.overall.tasks = {{"valve", study::rateOf(4, 4), study::spreadOf({0.001, 0.002, 0.003, 0.004}), study::spreadOf({}), std::nullopt},
+                     {"hotstab", study::rateOf(3, 4), study::spreadOf({}), study::spreadOf({}), study::spreadOf({})}};
   study::Level level;
   level.bin = std::make_pair(0.0, 0.2);
   level.outcome = s.overall;
@@ -25,7 +25,7 @@ study::StudySummary oneLevel() {
 
 }  // namespace
 
-TEST(SummaryJson, RatesDistributionsAndLevelsAsPlotStudyReadsThem) {
+TEST(SummaryJson, RatesSpreadsAndLevelsAsPlotStudyReadsThem) {
   const nlohmann::json j = study::summaryJson(oneLevel());
   EXPECT_EQ(j["overall"]["n"], 4);
   EXPECT_EQ(j["overall"]["successes"], 3);

@@ -13,7 +13,7 @@ study::StudySummary twoSettings(bool forces) {
   s.statuses = {{"ok", 2}, {"failed", 1}};
   s.tasks = {"hotstab"};
   const std::vector<double> force = forces ? std::vector<double>{40.0, 60.0} : std::vector<double>{};
-  s.overall = {study::rateOf(2, 3), {{"hotstab", study::rateOf(2, 3), study::distributionOf({0.002}), study::distributionOf({}), study::distributionOf(force)}}};
+  s.overall = {study::rateOf(2, 3), {{"hotstab", study::rateOf(2, 3), study::spreadOf({0.002}), study::spreadOf({}), study::spreadOf(force)}}};
   study::Level zero, ten;
   zero.value = "0";
   zero.outcome = s.overall;
