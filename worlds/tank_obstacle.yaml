@@ -1,7 +1,10 @@
 # The tank with a protective bar bolted across the panel below the valve, 20 cm in front of the
 # board: it blocks the straight way from the valve task's initial posture to the valve, so every
-# approach must detour around it (the hard problem of `panelsim bench-planners`). Planning and
-# collision checks see it; it is plain geometry, with no other role in a trial.
+# approach must detour around it (the hard problem of `panelsim bench-planners`). It is a static
+# body of the physics (a link that meets it is stopped, and the referee fails the task with the
+# link and the bar: `the arm touched the obstacle protective_bar (part3–protective_bar)`), and the
+# planner's and `panelsim check`'s geometry: `--approach direct` runs into it, `planned` goes round
+# (results/approach/obstacle).
 name: tank_obstacle
 panel:
   obstacles:

@@ -6,6 +6,7 @@
 
 #include "core/yaml.hpp"
 #include "model/arm_defaults.hpp"
+#include "model/clutter.hpp"
 #include "model/load_cache.hpp"
 #include "model/world.hpp"
 
@@ -95,12 +96,41 @@ void readObstacles(YamlMap& m, PanelSpec& p, Locations& where) {
   });
 }
 
+// Clutter: {family: FILE, seed: N}. The family file's `clutter:` list (model/clutter.hpp), drawn
+// from the stream (N, "panel clutter"), adds its blocks to the panel's obstacles; the file's other
+// keys (its problems, its panel poses) are bench-planners' and are not read here.
+void readClutter(YamlMap& m, PanelSpec& p) {
+  if (!m.has("clutter")) return;
+  YamlMap c = m.map("clutter");
+  c.require("family");
+  c.require("seed");
+  std::filesystem::path file;
+  c.readPath("family", file);
+  int seed = 0;
+  c.read("seed", seed, Bound::nonNegative());
+  c.finish();
+  YamlMap family = YamlMap::loadFile(file);
+  const std::vector<ClutterSpec> clutter = readClutterList(family);
+  core::RandomStream rng(static_cast<std::uint64_t>(seed), "panel clutter");
+  ClutterParameters sampled;
+  std::optional<double> opening;
+  const auto pMo = [&](Task t) { return t == Task::Valve ? p.valve.pMo : p.hotstab.pMo; };
+  for (const ClutterSpec& entry : clutter) {
+    for (const ClutterBlock& b : placeClutter(entry, pMo, rng, sampled, opening)) {
+      for (const auto& other : p.obstacles)
+        if (other.name == b.name) throw c.error("family", "clutter block '" + b.name + "' has the name of an obstacle of the world");
+      p.obstacles.push_back(blockObstacle(b));
+    }
+  }
+}
+
 void readPanel(YamlMap m, PanelSpec& p, Locations& where) {
   m.read("pose", p.wMp);
   readMesh(m, "mesh", p.mesh, where);
   readValve(m.map("valve"), p.valve, where);
   readHotStab(m.map("hotstab"), p.hotstab, where);
   readObstacles(m, p, where);
+  readClutter(m, p);
   m.finish();
 }
 
@@ -607,7 +637,9 @@ std::shared_ptr<const World> compile(WorldSpec nominal, DeviationSpec deviations
   meshes.vehicle = located(where, "vehicle.mesh", [&] { return files.mesh(nominal.vehicle.mesh); });
   for (std::size_t i = 0; i < nominal.panel.obstacles.size(); ++i) {
     const std::string key = "panel.obstacles." + std::to_string(i) + ".mesh";
-    meshes.obstacles.push_back(located(where, key, [&] { return files.mesh(nominal.panel.obstacles[i].mesh); }));
+    const ObstacleSpec& o = nominal.panel.obstacles[i];
+    meshes.obstacles.push_back(o.block ? blockMesh(*o.block, "panel.clutter block " + o.name)
+                                       : located(where, key, [&] { return files.mesh(o.mesh); }));
   }
   auto world = std::make_shared<World>();
   world->spec = applyDeviations(nominal, deviations);

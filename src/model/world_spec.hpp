@@ -3,6 +3,7 @@
 // default world is worlds/tank.yaml: fixed base, panel aligned with the arm); a world file states
 // only what differs. Units: metres, kilograms, seconds, radians, newtons, amperes.
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -54,12 +55,14 @@ struct HotStabSpec {
   Eigen::AlignedBox3d graspZone{core::Vec3(-0.02, -0.02, -0.005), core::Vec3(0.02, 0.02, 0.092)};
 };
 
-// A fixed obstacle on the panel (a protective bar, a neighbouring device): geometry only, for
-// collision checking and planning.
+// A fixed obstacle on the panel (a protective bar, a neighbouring device): a static body of the
+// physics that the arm must not touch (the referee fails the task), and geometry for planning and
+// collision checks.
 struct ObstacleSpec {
   std::string name;
   core::Pose pMx = core::Pose::Identity();  // the obstacle's frame on the panel
   MeshRef mesh;                             // in the obstacle frame
+  std::optional<core::Vec3> block;          // instead of a mesh: a box of this size centred on its frame (panel.clutter)
 };
 
 struct PanelSpec {

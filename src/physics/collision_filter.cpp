@@ -24,14 +24,15 @@ int collisionMask(BodyKind kind) {
       return bit(BodyKind::Panel) | bit(BodyKind::ArmLink);
     case BodyKind::ArmLink:
       return bit(BodyKind::Panel) | bit(BodyKind::Socket) | bit(BodyKind::Valve) | bit(BodyKind::Connector) | bit(BodyKind::Vehicle) |
-             bit(BodyKind::ArmLink);
+             bit(BodyKind::ArmLink) | bit(BodyKind::Obstacle);
     case BodyKind::Panel:
       return bit(BodyKind::Vehicle) | bit(BodyKind::ArmLink) | bit(BodyKind::Connector);
     case BodyKind::Valve:
       return bit(BodyKind::ArmLink) | bit(BodyKind::Connector);
     case BodyKind::Connector:
-      return bit(BodyKind::ArmLink) | bit(BodyKind::Panel) | bit(BodyKind::Valve) | bit(BodyKind::Socket);
+      return bit(BodyKind::ArmLink) | bit(BodyKind::Panel) | bit(BodyKind::Valve) | bit(BodyKind::Socket) | bit(BodyKind::Obstacle);
     case BodyKind::Socket:
+    case BodyKind::Obstacle:
       return bit(BodyKind::ArmLink) | bit(BodyKind::Connector);
   }
   return 0;
@@ -62,6 +63,18 @@ std::vector<std::string> CollisionFilter::armPairNames() const {
   std::vector<std::string> out;
   for (const long k : armPairs_) {
     out.push_back(orderedName(bodies_[static_cast<std::size_t>(k >> 32)], bodies_[static_cast<std::size_t>(k & 0xffffffffL)]));
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::vector<std::string> CollisionFilter::pairNamesWith(BodyKind kind) const {
+  std::vector<std::string> out;
+  if (!(collisionMask(BodyKind::ArmLink) & collisionGroup(kind)) || !(collisionMask(kind) & collisionGroup(BodyKind::ArmLink))) return out;
+  for (const CollisionBody& link : bodies_) {
+    if (link.kind != BodyKind::ArmLink) continue;
+    for (const CollisionBody& other : bodies_)
+      if (other.kind == kind) out.push_back(orderedName(link, other));
   }
   std::sort(out.begin(), out.end());
   return out;

@@ -82,6 +82,18 @@ struct PhysicsWorld::Scene {
     filter.add(hotstab->device().body(), {BodyKind::Connector, "hotstab_connector"});
     hotstab->device().body().setUserPointer(hotstab.get());
     filter.add(hotstab->socket(), {BodyKind::Socket, "hotstab_socket"});
+    // Panel obstacles: static, where the panel carries them, as the panel itself is built.
+    for (std::size_t i = 0; i < world.spec.panel.obstacles.size(); ++i) {
+      const model::ObstacleSpec& o = world.spec.panel.obstacles[i];
+      auto shape = std::make_unique<btCompoundShape>();
+      addMeshShapes(world.obstacleMeshes[i], core::Pose::Identity(), physics.collisionMargin, *shape, shapes);
+      auto& object = *obstacles.emplace_back(std::make_unique<btCollisionObject>());
+      object.setCollisionShape(shapes.add(std::move(shape)));
+      object.setWorldTransform(toBt(world.spec.panel.wMp * o.pMx));
+      object.setFriction(std::sqrt(physics.contactFriction));
+      filter.add(object, {BodyKind::Obstacle, o.name});
+      dynamics.addCollisionObject(&object, collisionGroup(BodyKind::Obstacle), collisionMask(BodyKind::Obstacle));
+    }
 
     // Bodies by name, for ray exclusions: every URDF link (one without geometry is its body's
     // collider), and the vehicle with the links fixed to it.
@@ -94,9 +106,13 @@ struct PhysicsWorld::Scene {
     byName["vehicle"] = arm->vehicleColliders();
     const std::vector<const btCollisionObject*> scene{&panel, &valve->device().body(), &hotstab->device().body(), &hotstab->socket()};
     for (const btCollisionObject* o : scene) byName[filter.body(*o).name] = {o};
+    for (const auto& o : obstacles) byName[filter.body(*o).name] = {o.get()};
   }
 
-  ~Scene() { dynamics.removeCollisionObject(&panel); }
+  ~Scene() {
+    for (auto& o : obstacles) dynamics.removeCollisionObject(o.get());
+    dynamics.removeCollisionObject(&panel);
+  }
 
   CollisionFilter filter;  // first: the pair cache calls it until the last body has left
   btDefaultCollisionConfiguration configuration;
@@ -106,6 +122,7 @@ struct PhysicsWorld::Scene {
   btMultiBodyDynamicsWorld dynamics;
   ShapeStore shapes;
   btCollisionObject panel;
+  std::vector<std::unique_ptr<btCollisionObject>> obstacles;  // one per panel.obstacles entry
   std::unique_ptr<VehicleArm> arm;
   std::unique_ptr<Valve> valve;
   std::unique_ptr<HotStab> hotstab;
@@ -154,6 +171,7 @@ void PhysicsWorld::setConnectorForce(const core::Vec3& force) { scene_->connecto
 void PhysicsWorld::setMotorsEnabled(bool enabled) { scene_->arm->setMotorsEnabled(enabled); }
 double PhysicsWorld::mechanicalEnergy() const { return scene_->arm->mechanicalEnergy(); }
 std::vector<std::string> PhysicsWorld::armPairs() const { return scene_->filter.armPairNames(); }
+std::vector<std::string> PhysicsWorld::obstaclePairs() const { return scene_->filter.pairNamesWith(BodyKind::Obstacle); }
 
 void PhysicsWorld::step(int steps) {
   for (int i = 0; i < steps && state_.fault.empty(); ++i) stepOnce();
@@ -234,8 +252,8 @@ void PhysicsWorld::publish() {
   s.insertionImpulse = s.impulseTime = 0.0;
   out.grasp = s.grasp->held();
 
-  // Arm contacts that are not manipulation: any arm link on the panel, the socket, the hull or
-  // another arm link (only the pairs of the arm's table meet), and any link but the gripper's
+  // Arm contacts that are not manipulation: any arm link on the panel, an obstacle, the socket,
+  // the hull or another arm link (only the pairs of the arm's table meet), and any link but the gripper's
   // (jaws and palm) on a device. The gripper touching the device it works on (the palm on a
   // handle it lets go of) is part of handling it.
   out.armContact = false;

@@ -3,7 +3,7 @@
 // precision, btMultiBodyDynamicsWorld with its multibody constraint solver, a fixed step of
 // 1 / rates.physics_hz of simulated time; nothing reads the wall clock).
 //
-// The scene: the panel (static), the valve on its friction hinge (valve.hpp), the hot-stab
+// The scene: the panel and its obstacles (static), the valve on its friction hinge (valve.hpp), the hot-stab
 // connector in its socket (hotstab.hpp), the vehicle fixed or on its dock with the arm mounted
 // under it (vehicle_arm.hpp), the water current (current.hpp) and the scripted base perturbation
 // (perturbation.hpp) acting through the hydrodynamic loads (hydrodynamics.hpp), and grasping
@@ -60,7 +60,7 @@ class PhysicsWorld {
 
   // True when a body lies on the segment from wFrom to wTo (world frame), other than the bodies
   // named in `ignore` (arm link names, "vehicle" (the hull and the links fixed to it), "panel",
-  // "valve", "hotstab_connector", "hotstab_socket"). Hits
+  // "valve", "hotstab_connector", "hotstab_socket", an obstacle's name). Hits
   // within 2 mm of wTo are ignored: the target itself sits on a surface.
   bool rayBlocked(const core::Vec3& wFrom, const core::Vec3& wTo, const std::vector<std::string>& ignore = {}) const;
 
@@ -77,6 +77,8 @@ class PhysicsWorld {
   // The pairs of arm links, and of a link and the vehicle, that may touch (collision_filter.hpp),
   // named as the planner names its checked pairs ("part4_jaw1–part2", "part3–vehicle"), sorted.
   std::vector<std::string> armPairs() const;
+  // The pairs of an arm link and a panel obstacle that may touch ("part3–protective_bar"), sorted.
+  std::vector<std::string> obstaclePairs() const;
 
   const model::World& world() const { return *world_; }
 

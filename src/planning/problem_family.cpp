@@ -12,53 +12,6 @@
 namespace panelsim::planning {
 namespace {
 
-int sampleCount(const Range& r, core::RandomStream& rng) {
-  if (!r.varies()) return static_cast<int>(r.lo);
-  return static_cast<int>(r.lo) + std::min(static_cast<int>(rng.uniform() * (r.hi - r.lo + 1.0)), static_cast<int>(r.hi - r.lo));
-}
-
-// A parameter's value, recorded only when the family lets it vary.
-struct Draw {
-  core::RandomStream& rng;
-  std::vector<std::pair<std::string, double>>& record;
-  double operator()(const std::string& name, const Range& r) {
-    const double x = r.sample(rng);
-    if (r.varies()) record.emplace_back(name, x);
-    return x;
-  }
-  int count(const std::string& name, const Range& r) {
-    const int n = sampleCount(r, rng);
-    if (r.varies()) record.emplace_back(name, n);
-    return n;
-  }
-};
-
-std::vector<ClutterBlock> placeClutter(const ClutterSpec& c, const model::RobotModel& world, Draw& draw, std::optional<double>& opening) {
-  std::vector<ClutterBlock> blocks;
-  if (c.kind == ClutterKind::Cage) {
-    const double w = draw(c.name + ".opening", c.opening);
-    const double d = draw(c.name + ".depth", c.cageDepth);
-    if (!opening) opening = w;
-    return cageBlocks(c.name, world.pMo(c.around), w, d, c.outer, c.wall, c.back);
-  }
-  const int n = draw.count(c.name + ".count", c.count);
-  for (int i = 0; i < n; ++i) {
-    const std::string name = c.name + "_" + std::to_string(i);
-    const std::string key = n > 1 ? name : c.name;
-    const double x = draw(key + ".x", c.x), y = draw(key + ".y", c.y);
-    if (c.kind == ClutterKind::Box) {
-      const core::Vec3 size(draw(key + ".width", c.width), draw(key + ".height", c.height), draw(key + ".depth", c.depth));
-      const double yaw = draw(key + ".yaw", c.yaw);
-      blocks.push_back({name, core::makePose({x, y, 0.5 * size.z()}, {0.0, 0.0, yaw}), size});  // standing on the face
-    } else {
-      const double length = draw(key + ".length", c.length), t = draw(key + ".thickness", c.thickness);
-      const double standoff = draw(key + ".standoff", c.standoff), angle = draw(key + ".angle", c.angle);
-      blocks.push_back({name, core::makePose({x, y, standoff}, {0.0, 0.0, angle}), {length, t, t}});
-    }
-  }
-  return blocks;
-}
-
 std::string slugOf(const std::string& family, int index) {
   char buffer[16];
   std::snprintf(buffer, sizeof buffer, "%03d", index);
@@ -104,15 +57,21 @@ FamilySample sampleFamily(const FamilySpec& family, int count, std::uint64_t see
     core::RandomStream rng(seed, "family draw " + std::to_string(k));
     FamilyProblem p;
     p.draw = k;
-    Draw draw{rng, p.parameters};
+    // A parameter's value, recorded only when the family lets it vary.
+    const auto draw = [&](const std::string& name, const model::Range& r) {
+      const double x = r.sample(rng);
+      if (r.varies()) p.parameters.emplace_back(name, x);
+      return x;
+    };
     const auto& approach = family.approaches[std::min(static_cast<std::size_t>(rng.uniform() * family.approaches.size()),
                                                       family.approaches.size() - 1)];
     p.approach = approach.label;
     const core::Pose offset = core::makePose({draw("panel.x", family.panelX), draw("panel.y", family.panelY), draw("panel.z", family.panelZ)},
                                              {0.0, 0.0, draw("panel.yaw", family.panelYaw)});
-    std::vector<ClutterBlock> blocks;
+    std::vector<model::ClutterBlock> blocks;
+    const auto pMo = [&](model::Task t) { return family.world->pMo(t); };
     for (const auto& c : family.clutter) {
-      auto placed = placeClutter(c, *family.world, draw, p.difficulty.opening);
+      auto placed = model::placeClutter(c, pMo, rng, p.parameters, p.difficulty.opening);
       blocks.insert(blocks.end(), placed.begin(), placed.end());
     }
     p.blocks = static_cast<int>(blocks.size());

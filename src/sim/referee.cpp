@@ -6,12 +6,15 @@
 namespace panelsim::sim {
 
 namespace {
-// What the arm touched, from the pair's name ("part3–panel", "part4_jaw1–part2", "part2–vehicle").
+// What the arm touched, from the pair's name ("part3–panel", "part4_jaw1–part2", "part2–vehicle",
+// "part3–protective_bar").
 std::string contactTarget(const model::World& world, const std::string& pair) {
   const std::size_t dash = pair.find("–");
   const std::string other = dash == std::string::npos ? "" : pair.substr(dash + std::string("–").size());
   if (other == "vehicle") return "the vehicle's hull";
   if (world.arm.linkIndex(other) >= 0) return "itself";
+  for (const model::ObstacleSpec& o : world.spec.panel.obstacles)
+    if (o.name == other) return "the obstacle " + o.name;
   return "the panel or a device it was not handling";
 }
 }  // namespace

@@ -1,11 +1,10 @@
 #pragma once
 // The referee judges each task from the truth, which the robot never sees: the valve turned open
 // and back to closed within tolerance; the connector out of its socket and then seated; no arm
-// link touching the panel, the socket, the vehicle's hull or another arm link (the pairs the
-// planner checks), and none but the gripper's (jaws, palm) touching a device; no joint past its
-// limit; and, at each
-// waypoint the robot says it reached, how far the end-effector really is from where the robot
-// believes it is and from the true target.
+// link touching the panel, a panel obstacle, the socket, the vehicle's hull or another arm link
+// (the pairs the planner checks), and none but the gripper's (jaws, palm) touching a device; no
+// joint past its limit; and, at each waypoint the robot says it reached, how far the end-effector
+// really is from where the robot believes it is and from the true target.
 #include <string>
 #include <vector>
 
@@ -23,8 +22,8 @@ struct WaypointError {
   double targetError = 0.0;    // |true end-effector − true target|
 };
 
-// An arm contact the referee saw start (a link on the panel, the socket or a device it was not
-// handling): when, which pair, and where (world).
+// An arm contact the referee saw start (a link on the panel, an obstacle, the socket or a device
+// it was not handling): when, which pair, and where (world).
 struct Contact {
   double time = 0.0;
   std::string pair;  // "part3–panel"

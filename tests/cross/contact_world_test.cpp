@@ -1,5 +1,5 @@
-// One contact world: the physics (Bullet) and the planner (FCL) test the same pairs of arm links
-// and of a link and the vehicle, and a motion that folds the arm onto itself or drives a link into
+// One contact world: the physics (Bullet) and the planner (FCL) test the same pairs of arm links,
+// of a link and the vehicle and of a link and a panel obstacle, and a motion that folds the arm onto itself or drives a link into
 // the hull is caught by all three judges alike: the physics' contacts stop it, the referee fails
 // the task with the pair and the time, and the planner's trajectory check (what `panelsim check`
 // runs) names the same pair.
@@ -51,6 +51,18 @@ std::vector<std::string> plannerArmPairs(const planning::CollisionModel& m) {
   std::vector<std::string> out;
   for (const planning::BodyPair& p : m.checkedPairs())
     if (p.self || m.environment()[p.other].name == "vehicle") out.push_back(m.pairName(p));
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// The planner's checked pairs of an arm link and a panel obstacle, by name, sorted.
+std::vector<std::string> plannerObstaclePairs(const planning::CollisionModel& m) {
+  std::vector<std::string> out;
+  for (const planning::BodyPair& p : m.checkedPairs()) {
+    if (p.self) continue;
+    for (const auto& o : m.robot().panel.obstacles)
+      if (m.environment()[p.other].name == o.name) out.push_back(m.pairName(p));
+  }
   std::sort(out.begin(), out.end());
   return out;
 }
@@ -125,6 +137,20 @@ TEST(ContactWorld, BulletAndFclTestTheSameArmPairs) {
     EXPECT_EQ(std::count(bullet.begin(), bullet.end(), "part4_jaw2–part1"), 1);
     EXPECT_EQ(std::count(bullet.begin(), bullet.end(), "part3–vehicle"), 1);
   }
+}
+
+TEST(ContactWorld, BulletAndFclTestTheSameLinksAgainstPanelObstacles) {
+  for (const char* name : {"tank.yaml", "tank_obstacle.yaml", "tank_clutter.yaml"}) {
+    SCOPED_TRACE(name);
+    const auto world = model::loadWorld(kSource / "worlds" / name, kSource);
+    const physics::PhysicsWorld physics(world, 1);
+    const planning::CollisionModel collisions(world->robot);
+    EXPECT_EQ(physics.obstaclePairs(), plannerObstaclePairs(collisions));
+    // Every link with geometry against every obstacle, in both.
+    EXPECT_EQ(physics.obstaclePairs().size(), collisions.armBodies().size() * world->spec.panel.obstacles.size());
+  }
+  const auto clutter = model::loadWorld(kSource / "worlds" / "tank_clutter.yaml", kSource);
+  EXPECT_GE(clutter->spec.panel.obstacles.size(), 2u);  // the family's two to four bars at least
 }
 
 TEST(ContactWorld, TheArmFoldedOntoItselfIsStoppedAndFailedWithTheSamePairEverywhere) {

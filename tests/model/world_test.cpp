@@ -18,7 +18,7 @@ std::shared_ptr<const model::World> load(const std::string& name, const std::vec
 }  // namespace
 
 TEST(World, EveryShippedWorldLoads) {
-  for (const char* name : {"tank.yaml", "tank_perturbed.yaml", "tank_misaligned.yaml", "harbour.yaml"}) {
+  for (const char* name : {"tank.yaml", "tank_perturbed.yaml", "tank_misaligned.yaml", "harbour.yaml", "tank_obstacle.yaml", "tank_clutter.yaml"}) {
     SCOPED_TRACE(name);
     const auto w = load(name);
     EXPECT_EQ(w->arm.dof(), 4);
@@ -30,7 +30,7 @@ TEST(World, EveryShippedWorldLoads) {
 }
 
 TEST(World, EveryWaypointIsReachableInEveryShippedWorld) {
-  for (const char* name : {"tank.yaml", "tank_perturbed.yaml", "tank_misaligned.yaml", "harbour.yaml"}) {
+  for (const char* name : {"tank.yaml", "tank_perturbed.yaml", "tank_misaligned.yaml", "harbour.yaml", "tank_obstacle.yaml", "tank_clutter.yaml"}) {
     const auto w = load(name)->robot;  // the waypoints as the robot believes them
     for (const model::Task task : {model::Task::Valve, model::Task::HotStab}) {
       for (const auto& wp : w->task(task).waypoints) {
@@ -67,6 +67,32 @@ TEST(World, OverridesGoThroughTheSameChecks) {
   EXPECT_NEAR(w->spec.arm.encoders.offset[2], 5.0 * M_PI / 180.0, 1e-15);
   EXPECT_THROW(load("tank.yaml", {{"panel.valve.breakaway_torque", "-1"}}), core::InputError);
   EXPECT_THROW(load("tank.yaml", {{"panel.vlave.mass", "1"}}), core::InputError);
+}
+
+TEST(World, PanelClutterAddsTheFamilysBlocksAsObstaclesDrawnFromItsSeed) {
+  const auto a = load("tank_clutter.yaml"), again = load("tank_clutter.yaml"), b = load("tank_clutter.yaml", {{"panel.clutter.seed", "2"}});
+  const auto& obstacles = a->spec.panel.obstacles;
+  ASSERT_GE(obstacles.size(), 2u);  // two to four bars, up to two boxes
+  ASSERT_EQ(a->obstacleMeshes.size(), obstacles.size());
+  EXPECT_EQ(a->robot->panel.obstacles.size(), obstacles.size());
+  EXPECT_EQ(obstacles[0].name, "bar_0");
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    ASSERT_TRUE(obstacles[i].block);
+    EXPECT_EQ(a->obstacleMeshes[i].triangles.size(), 12u);
+    EXPECT_NEAR(a->obstacleMeshes[i].volume(), obstacles[i].block->prod(), 1e-12);
+    ASSERT_LT(i, again->spec.panel.obstacles.size());
+    EXPECT_TRUE(obstacles[i].pMx.isApprox(again->spec.panel.obstacles[i].pMx));
+  }
+  EXPECT_FALSE(b->spec.panel.obstacles[0].pMx.isApprox(obstacles[0].pMx));
+  // A clutter key needs both its family and its seed, located at the world's key.
+  try {
+    load("tank.yaml", {{"panel.clutter.seed", "1"}});
+    ADD_FAILURE() << "no error";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("panel.clutter.family"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(load("tank_clutter.yaml", {{"panel.clutter.seed", "-1"}}), core::InputError);
+  EXPECT_THROW(load("tank_clutter.yaml", {{"panel.clutter.family", "no_such_family.yaml"}}), core::InputError);
 }
 
 TEST(World, SensorsAreRealisticByDefaultAndIdealOnRequest) {

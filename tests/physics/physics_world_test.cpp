@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cstring>
 
 #include "physics/test_support.hpp"
@@ -104,6 +106,26 @@ TEST(PhysicsWorld, RaysSeeThePanelAndIgnoreWhatTheyAreToldTo) {
   const core::Vec3 camera = world->wMb() * world->spec.cameras[0].pose.translation();
   EXPECT_FALSE(physics.rayBlocked(camera, marker, {"part4_jaw2", "vehicle"}));
   EXPECT_THROW(physics.rayBlocked(camera, marker, {"no_such_body"}), std::invalid_argument);
+}
+
+TEST(PhysicsWorld, APanelObstacleIsAStaticBodyThatEveryArmLinkMeets) {
+  const auto world = test::loadWorld("tank_obstacle.yaml");
+  physics::PhysicsWorld physics(world, 1);
+  // Across the bar (a 3 cm rod along its frame's x, 20 cm in front of the board), up the panel.
+  const core::Pose wMx = world->spec.panel.wMp * world->spec.panel.obstacles[0].pMx;
+  const core::Vec3 above = wMx * core::Vec3(0.0, 0.1, 0.0), below = wMx * core::Vec3(0.0, -0.1, 0.0);
+  EXPECT_TRUE(physics.rayBlocked(above, below));
+  EXPECT_FALSE(physics.rayBlocked(above, below, {"protective_bar"}));
+  // Every arm link with geometry may touch it, the vehicle's part0 casing included.
+  const std::vector<std::string> pairs = physics.obstaclePairs();
+  EXPECT_EQ(pairs.size(), 7u);
+  EXPECT_EQ(std::count(pairs.begin(), pairs.end(), "part3–protective_bar"), 1);
+  EXPECT_EQ(std::count(pairs.begin(), pairs.end(), "part0–protective_bar"), 1);
+  // Steps without it stay still: it is fixed.
+  physics.step(100);
+  EXPECT_FALSE(physics.rayBlocked(above, below, {"protective_bar"}));
+  EXPECT_TRUE(physics.rayBlocked(above, below));
+  EXPECT_TRUE(physics::PhysicsWorld(test::loadWorld("tank.yaml"), 1).obstaclePairs().empty());
 }
 
 TEST(PhysicsWorld, PlacingTheArmIsForInitialisationOnly) {

@@ -31,14 +31,14 @@ TEST(FamilySpec, TheShippedFamiliesLoad) {
   const auto cage = planning::loadFamily(test::sourceDir() / "planners" / "families" / "cage.yaml", test::sourceDir(), test::loadRobot);
   EXPECT_EQ(cage.name, "cage");
   ASSERT_EQ(cage.clutter.size(), 1u);
-  EXPECT_EQ(cage.clutter[0].kind, planning::ClutterKind::Cage);
+  EXPECT_EQ(cage.clutter[0].kind, model::ClutterKind::Cage);
   EXPECT_DOUBLE_EQ(cage.clutter[0].opening.lo, 0.10);
   EXPECT_DOUBLE_EQ(cage.clutter[0].opening.hi, 0.13);
   const auto clutter = planning::loadFamily(test::sourceDir() / "planners" / "families" / "clutter.yaml", test::sourceDir(), test::loadRobot);
   ASSERT_EQ(clutter.approaches.size(), 2u);
   EXPECT_EQ(clutter.approaches[1].task, model::Task::HotStab);
   EXPECT_EQ(clutter.approaches[1].waypoint, "pre_manipulation");
-  EXPECT_EQ(clutter.clutter[1].kind, planning::ClutterKind::Box);
+  EXPECT_EQ(clutter.clutter[1].kind, model::ClutterKind::Box);
   EXPECT_DOUBLE_EQ(clutter.clutter[1].count.hi, 2.0);
 }
 

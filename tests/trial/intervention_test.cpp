@@ -223,10 +223,29 @@ TEST(Intervention, WithoutRelocationTheHotStabFollowsThePapersFlow) {
   EXPECT_EQ(phaseNames(r, "hotstab"), paper);
 }
 
+// The protective bar of tank_obstacle is a body of the physics: the straight (direct) approach
+// runs into it and the referee fails the valve with the link and the bar; the planned approach
+// goes round it and touches nothing.
+TEST(Intervention, ADirectApproachRunsIntoTheBarAndIsFailedWithTheLinkAndTheBar) {
+  const trial::TrialResult direct = run(loadWorld("tank_obstacle", {{"controller.approach", "direct"}}), kValve, 1).result;
+  ASSERT_EQ(direct.tasks.size(), 1u);
+  EXPECT_FALSE(direct.tasks[0].success);
+  const std::string& why = direct.tasks[0].reason;
+  EXPECT_EQ(why.rfind("the arm touched the obstacle protective_bar (part", 0), 0u) << why;
+  EXPECT_NE(why.find("–protective_bar) at t = "), std::string::npos) << why;
+  ASSERT_FALSE(direct.contacts.empty());
+  const std::string& pair = direct.contacts.front().pair;
+  EXPECT_EQ(pair.substr(pair.size() - std::string("–protective_bar").size()), "–protective_bar") << pair;
+  EXPECT_NE(why.find(pair), std::string::npos) << why;
+
+  const trial::TrialResult planned = run(loadWorld("tank_obstacle"), kValve, 1).result;
+  EXPECT_TRUE(planned.success()) << describe(planned);
+  for (const auto& c : planned.contacts) EXPECT_EQ(c.pair.find("protective_bar"), std::string::npos) << c.pair << " at " << c.time;
+}
+
 // ---------------------------------------------------------------------------------------------
 // The panel 12 cm farther from the vehicle: its markers still in view and pre-manipulation within
 // reach, the manipulation waypoint not.
-
 TEST(Intervention, AValveOutOfReachFailsCleanlyWithItsPhaseAndReason) {
   const model::WorldSpec tank = model::readWorldFile(worldFile("tank"), PANELSIM_SOURCE_DIR).nominal;
   const core::Vec3 p = tank.panel.wMp.translation() + core::Vec3(0.12, 0.0, 0.0);
