@@ -32,6 +32,7 @@ void Referee::beginTask(model::Task task) {
   peakInsertionForce_ = 0.0;
   connectorWasOut_ = false;
   violation_.clear();
+  contactViolation_ = false;
 }
 
 void Referee::observe(const model::TrueState& truth) {
@@ -48,6 +49,7 @@ void Referee::observe(const model::TrueState& truth) {
     violation_ = "physics fault: " + truth.fault + at;
   } else if (truth.armContact) {
     violation_ = "the arm touched " + contactTarget(*world_, truth.contactDescription) + " (" + truth.contactDescription + ")" + at;
+    contactViolation_ = true;
   } else {
     const double tolerance = world_->spec.referee.jointLimitTolerance;
     for (int i = 0; i < world_->arm.dof(); ++i) {
@@ -80,7 +82,7 @@ Verdict Referee::endTask(model::Task task, const model::TrueState& truth) {
 }
 
 Verdict Referee::judge(model::Task task, const model::TrueState& truth) const {
-  if (!violation_.empty()) return {false, violation_};
+  if (!violation_.empty()) return {false, violation_, 0.0, contactViolation_};
   const double tol = world_->spec.referee.valveTolerance;
   char b[160];
   if (task == model::Task::Valve) {

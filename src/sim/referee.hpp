@@ -36,6 +36,9 @@ struct Verdict {
   // Hot-stab: the largest push the socket took back along its axis in the task (N), the probe's
   // insertion resistance (friction, detent, the bore's walls when it jams, the seat's stop).
   double peakInsertionForce = 0.0;
+  // The task failed on an arm contact (the reason names the pair and the time): what went wrong
+  // first, before whatever the robot then failed to do.
+  bool contact = false;
 };
 
 class Referee {
@@ -62,6 +65,7 @@ class Referee {
   double peakInsertionForce_ = 0.0;
   bool connectorWasOut_ = false;
   std::string violation_;  // the first contact, limit or fault seen in this task
+  bool contactViolation_ = false;  // and it was a contact
   std::vector<WaypointError> errors_;
   std::vector<Contact> contacts_;
   std::string touching_;  // the pair in contact at the last tick, "" when none

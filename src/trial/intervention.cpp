@@ -39,7 +39,9 @@ Intervention runIntervention(std::shared_ptr<const model::World> world, const st
     outcome.peakInsertionForce = verdict.peakInsertionForce;
     if (const mission::PhaseRecord* failed = executive.failure()) {
       outcome.failedPhase = failed->name;
-      outcome.reason = failed->reason;
+      // An arm contact came first: a waypoint the robot then could not reach (an arm held by the
+      // bar it ran into) follows from it.
+      outcome.reason = verdict.contact ? verdict.reason : failed->reason;
     } else if (!verdict.success) {
       outcome.failedPhase = "referee";
       outcome.reason = verdict.reason;

@@ -96,10 +96,29 @@ TEST(Referee, ContactsLimitsAndFaultsFailTheTask) {
   const sim::Verdict v = r.endTask(model::Task::Valve, s);
   EXPECT_FALSE(v.success);
   EXPECT_EQ(v.reason, "the arm touched the panel or a device it was not handling (part3–panel) at t = 12.50 s");
+  EXPECT_TRUE(v.contact);
   r.beginTask(model::Task::Valve);
   s.armContact = false;
   s.q[1] = w->arm.armJoint(1).upper + 0.05;
-  EXPECT_NE(r.endTask(model::Task::Valve, s).reason.find("joint Shoulder"), std::string::npos);
+  const sim::Verdict limit = r.endTask(model::Task::Valve, s);
+  EXPECT_NE(limit.reason.find("joint Shoulder"), std::string::npos);
+  EXPECT_FALSE(limit.contact);
+}
+
+TEST(Referee, AContactWithAPanelObstacleNamesTheObstacle) {
+  const auto w = model::loadWorld(std::filesystem::path(PANELSIM_SOURCE_DIR) / "worlds" / "tank_obstacle.yaml", PANELSIM_SOURCE_DIR);
+  sim::Referee r(w);
+  model::TrueState s = restState(*w, w->initialArmPosture(model::Task::Valve));
+  r.beginTask(model::Task::Valve);
+  s.armContact = true;
+  s.contactDescription = "part4_jaw1–protective_bar";
+  s.time = 3.0;
+  r.observe(s);
+  const sim::Verdict v = r.endTask(model::Task::Valve, s);
+  EXPECT_EQ(v.reason, "the arm touched the obstacle protective_bar (part4_jaw1–protective_bar) at t = 3.00 s");
+  EXPECT_TRUE(v.contact);
+  ASSERT_EQ(r.contacts().size(), 1u);
+  EXPECT_EQ(r.contacts()[0].pair, "part4_jaw1–protective_bar");
 }
 
 TEST(Referee, WaypointErrorsCompareTruthWithBeliefAndTarget) {
