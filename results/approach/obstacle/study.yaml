@@ -5,7 +5,7 @@
 # seed (sensor noise) varies within an approach. Half the trials each way.
 world: ../../../worlds/tank_obstacle.yaml
 tasks: both
-trials: 64
+trials: 48
 seed: 16
 factors:
   controller.approach: {levels: [planned, direct]}
