@@ -6,12 +6,15 @@
 namespace panelsim::sim {
 
 namespace {
-// What the arm touched, from the pair's name ("part3–panel", "part4_jaw1–part2", "part2–vehicle").
+// What the arm touched, from the pair's name ("part3–panel", "part4_jaw1–part2", "part2–vehicle",
+// "part3–protective_bar").
 std::string contactTarget(const model::World& world, const std::string& pair) {
   const std::size_t dash = pair.find("–");
   const std::string other = dash == std::string::npos ? "" : pair.substr(dash + std::string("–").size());
   if (other == "vehicle") return "the vehicle's hull";
   if (world.arm.linkIndex(other) >= 0) return "itself";
+  for (const model::ObstacleSpec& o : world.spec.panel.obstacles)
+    if (o.name == other) return "the obstacle " + o.name;
   return "the panel or a device it was not handling";
 }
 }  // namespace
@@ -29,6 +32,7 @@ void Referee::beginTask(model::Task task) {
   peakInsertionForce_ = 0.0;
   connectorWasOut_ = false;
   violation_.clear();
+  contactViolation_ = false;
 }
 
 void Referee::observe(const model::TrueState& truth) {
@@ -45,6 +49,7 @@ void Referee::observe(const model::TrueState& truth) {
     violation_ = "physics fault: " + truth.fault + at;
   } else if (truth.armContact) {
     violation_ = "the arm touched " + contactTarget(*world_, truth.contactDescription) + " (" + truth.contactDescription + ")" + at;
+    contactViolation_ = true;
   } else {
     const double tolerance = world_->spec.referee.jointLimitTolerance;
     for (int i = 0; i < world_->arm.dof(); ++i) {
@@ -77,7 +82,7 @@ Verdict Referee::endTask(model::Task task, const model::TrueState& truth) {
 }
 
 Verdict Referee::judge(model::Task task, const model::TrueState& truth) const {
-  if (!violation_.empty()) return {false, violation_};
+  if (!violation_.empty()) return {false, violation_, 0.0, contactViolation_};
   const double tol = world_->spec.referee.valveTolerance;
   char b[160];
   if (task == model::Task::Valve) {

@@ -155,7 +155,9 @@ void Trial::runRobot() {
       outcome.peakInsertionForce = verdict.peakInsertionForce;
       if (const mission::PhaseRecord* failed = r.executive->failure()) {
         outcome.failedPhase = failed->name;
-        outcome.reason = failed->reason;
+        // An arm contact came first: a waypoint the robot then could not reach (an arm held by the
+        // bar it ran into) follows from it.
+        outcome.reason = verdict.contact ? verdict.reason : failed->reason;
       } else if (!verdict.success) {
         outcome.failedPhase = "referee";
         outcome.reason = verdict.reason;

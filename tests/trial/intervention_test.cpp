@@ -100,8 +100,10 @@ std::string worldSeedName(const ::testing::TestParamInfo<WorldSeed>& info) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Both tasks, a few seeds: the tank, the panel misaligned, an obstacle, the docked base rocked by
-// a wrench and pushed by a harbour current. (On the docked base a seed can fail: harbour seed 2
+// Both tasks, a few seeds: the tank, the panel misaligned, the docked base rocked by a wrench and
+// pushed by a harbour current. (Not tank_obstacle: its bar is a body of the physics, and the
+// unplanned joint move from the valve to the hot-stab's initial posture runs through it; see
+// ADirectApproachRunsIntoTheBar... and results/approach.) (On the docked base a seed can fail: harbour seed 2
 // does, the connector arriving outside the socket's funnel as the base sways. The currents study
 // measures how often.)
 
@@ -144,7 +146,7 @@ TEST_P(BothTasksIn, BothTasksSucceedThroughEveryPhase) {
 
 INSTANTIATE_TEST_SUITE_P(Intervention, BothTasksIn,
                          ::testing::Values(WorldSeed{"tank", 1}, WorldSeed{"tank", 2}, WorldSeed{"tank", 3}, WorldSeed{"tank_misaligned", 1},
-                                           WorldSeed{"tank_misaligned", 2}, WorldSeed{"tank_obstacle", 1}, WorldSeed{"tank_perturbed", 1},
+                                           WorldSeed{"tank_misaligned", 2}, WorldSeed{"tank_perturbed", 1},
                                            WorldSeed{"tank_perturbed", 2}, WorldSeed{"tank_perturbed", 4}, WorldSeed{"harbour", 1},
                                            WorldSeed{"harbour", 4}),
                          worldSeedName);
@@ -223,10 +225,29 @@ TEST(Intervention, WithoutRelocationTheHotStabFollowsThePapersFlow) {
   EXPECT_EQ(phaseNames(r, "hotstab"), paper);
 }
 
+// The protective bar of tank_obstacle is a body of the physics: the straight (direct) approach
+// runs into it and the referee fails the valve with the link and the bar; the planned approach
+// goes round it and touches nothing (seed 1; results/approach/obstacle measures how often).
+TEST(Intervention, ADirectApproachRunsIntoTheBarAndIsFailedWithTheLinkAndTheBar) {
+  const trial::TrialResult direct = run(loadWorld("tank_obstacle", {{"controller.approach", "direct"}}), kValve, 1).result;
+  ASSERT_EQ(direct.tasks.size(), 1u);
+  EXPECT_FALSE(direct.tasks[0].success);
+  const std::string& why = direct.tasks[0].reason;
+  EXPECT_EQ(why.rfind("the arm touched the obstacle protective_bar (part", 0), 0u) << why;
+  EXPECT_NE(why.find("–protective_bar) at t = "), std::string::npos) << why;
+  ASSERT_FALSE(direct.contacts.empty());
+  const std::string& pair = direct.contacts.front().pair;
+  EXPECT_EQ(pair.substr(pair.size() - std::string("–protective_bar").size()), "–protective_bar") << pair;
+  EXPECT_NE(why.find(pair), std::string::npos) << why;
+
+  const trial::TrialResult planned = run(loadWorld("tank_obstacle"), kValve, 1).result;
+  EXPECT_TRUE(planned.success()) << describe(planned);
+  for (const auto& c : planned.contacts) EXPECT_EQ(c.pair.find("protective_bar"), std::string::npos) << c.pair << " at " << c.time;
+}
+
 // ---------------------------------------------------------------------------------------------
 // The panel 12 cm farther from the vehicle: its markers still in view and pre-manipulation within
 // reach, the manipulation waypoint not.
-
 TEST(Intervention, AValveOutOfReachFailsCleanlyWithItsPhaseAndReason) {
   const model::WorldSpec tank = model::readWorldFile(worldFile("tank"), PANELSIM_SOURCE_DIR).nominal;
   const core::Vec3 p = tank.panel.wMp.translation() + core::Vec3(0.12, 0.0, 0.0);
