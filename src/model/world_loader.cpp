@@ -254,8 +254,9 @@ void readPerJoint(YamlMap& m, const std::string& key, std::vector<double>& out, 
 }
 
 // The arm section. Its per-joint keys are sized to the arm the file names: the URDF's chain is
-// read here (without meshes) so that their defaults and errors know its joint count.
-void readArm(YamlMap m, WorldSpec& w, Locations& where) {
+// read here (without meshes; through the cache, so a study's trials do not parse it again) so that
+// their defaults and errors know its joint count.
+void readArm(YamlMap m, WorldSpec& w, Locations& where, LoadCache& files) {
   ArmSpec& a = w.arm;
   const ArmSpec builtIn = a;
   where["arm.urdf"] = m.location("urdf");
@@ -263,7 +264,7 @@ void readArm(YamlMap m, WorldSpec& w, Locations& where) {
   m.read("base_link", a.baseLink);
   m.read("tip_link", a.tipLink);
   if (!sameFile(a.urdf, builtIn.urdf) || a.baseLink != builtIn.baseLink || a.tipLink != builtIn.tipLink) forgetBuiltInArm(w);
-  const ArmModel chain = located(where, "arm.urdf", [&] { return loadArmModel(a.urdf, a.baseLink, a.tipLink, MeshPolicy::Skip); });
+  const ArmModel chain = located(where, "arm.urdf", [&] { return files.arm(a.urdf, a.baseLink, a.tipLink, MeshPolicy::Skip); });
   const std::size_t n = chain.dof();
   const std::string counted = "one per arm joint: " + jointCountSource(chain);
   m.read("mount", a.aMb);
@@ -369,7 +370,7 @@ void readPhysics(YamlMap m, PhysicsSpec& p, Locations& where) {
   m.finish();
 }
 
-void readRoot(YamlMap root, WorldSpec& w, DeviationSpec& deviations, Locations& where) {
+void readRoot(YamlMap root, WorldSpec& w, DeviationSpec& deviations, Locations& where, LoadCache& files) {
   root.read("name", w.name);
   YamlMap rates = root.map("rates");
   readNumbers(rates, w.rates, ratesKeys(), where);
@@ -379,7 +380,7 @@ void readRoot(YamlMap root, WorldSpec& w, DeviationSpec& deviations, Locations& 
   readCurrentSection(root.map("current"), w.current, where);
   readPerturbation(root.map("perturbation"), w.perturbation, where);
   root.readChoice<SensorsMode>("sensors", w.sensors, {{"realistic", SensorsMode::Realistic}, {"ideal", SensorsMode::Ideal}});
-  readArm(root.map("arm"), w, where);
+  readArm(root.map("arm"), w, where, files);
   if (w.sensors == SensorsMode::Ideal) {
     YamlMap encoders = root.map("arm").map("encoders");
     for (const char* key : {"noise", "resolution", "current_noise"}) {
@@ -527,7 +528,8 @@ WorldFile readWorldFile(const std::filesystem::path& file, const std::filesystem
   WorldFile out{defaultWorldSpec(dataDir), {}};
   out.nominal.source = file;
   Locations where;
-  overridden(overrides, [&] { readRoot(openWithOverrides(file, overrides), out.nominal, out.deviations, where); });
+  LoadCache once;
+  overridden(overrides, [&] { readRoot(openWithOverrides(file, overrides), out.nominal, out.deviations, where, once); });
   return out;
 }
 
@@ -538,9 +540,10 @@ std::shared_ptr<const World> loadWorld(const std::filesystem::path& file, const 
   w.source = file;
   DeviationSpec deviations;
   Locations where;
+  LoadCache& cache = files ? *files : once;
   return overridden(overrides, [&] {
-    readRoot(openWithOverrides(file, overrides), w, deviations, where);
-    return compile(std::move(w), std::move(deviations), where, files ? *files : once);
+    readRoot(openWithOverrides(file, overrides), w, deviations, where, cache);
+    return compile(std::move(w), std::move(deviations), where, cache);
   });
 }
 

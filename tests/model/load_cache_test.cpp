@@ -2,6 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "core/error.hpp"
 #include "model/test_support.hpp"
 #include "model/world.hpp"
 
@@ -65,4 +70,25 @@ TEST(LoadCache, AWorldFromTheCacheIsTheWorldLoadedAlone) {
       EXPECT_EQ(cached->arm.links[l].collisions[c].mesh.vertices, alone->arm.links[l].collisions[c].mesh.vertices);
     }
   }
+}
+
+// The world reader sizes the arm's per-joint keys from the URDF's chain; through a cache it reads
+// that chain once too: a URDF broken after the first load reaches no later world of the cache.
+TEST(LoadCache, TheReaderTakesTheArmsChainFromTheCacheToo) {
+  const auto dir = std::filesystem::temp_directory_path() / "panelsim_load_cache_chain";
+  std::filesystem::create_directories(dir);
+  std::ifstream in(test::arm5eUrdf());
+  std::string urdf((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (std::size_t at; (at = urdf.find("../../meshes/")) != std::string::npos;) urdf.replace(at, 13, (test::sourceDir() / "meshes").string() + "/");
+  const auto copy = dir / "arm5e.urdf";
+  std::ofstream(copy) << urdf;
+  const auto tank = test::sourceDir() / "worlds" / "tank.yaml";
+  const std::vector<model::Override> arm{{"arm.urdf", copy.string()}};
+  model::LoadCache files;
+  const auto first = model::loadWorld(tank, test::sourceDir(), arm, &files);
+  std::ofstream(copy) << "<robot name='broken'>";
+  const auto again = model::loadWorld(tank, test::sourceDir(), arm, &files);
+  EXPECT_EQ(again->arm.dof(), first->arm.dof());
+  EXPECT_THROW(model::loadWorld(tank, test::sourceDir(), arm), core::InputError);  // alone, it reads the file as it is now
+  std::filesystem::remove_all(dir);
 }
