@@ -20,6 +20,8 @@ currents_vkc_off|currents_vkc_off|--factor current.gauss_markov.speed.mean --suc
 encoder_offset_vkc_off|encoder_offset_vkc_off|--factor arm.encoders.offset --success 0.9 --task both
 panel_yaw_valve_up|panel_yaw_valve|--factor panel.pose.rpy.2 --success 0.9 --task valve --range -90deg:-60deg
 panel_yaw_valve_down|panel_yaw_valve|--factor panel.pose.rpy.2 --success 0.9 --task valve --range -120deg:-90deg
+marker_valve|marker_valve|--factor deviations.markers.valve_marker.pose.xyz.0 --success 0.9 --task valve
+marker_hotstab|marker_hotstab|--factor deviations.markers.hotstab_marker.pose.xyz.0 --success 0.9 --task hotstab
 TABLE
 }
 [ $# -gt 0 ] || set -- $(edges | cut -d'|' -f1)
