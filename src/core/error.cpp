@@ -1,7 +1,9 @@
 #include "core/error.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 
 namespace panelsim::core {
 
@@ -22,10 +24,13 @@ InputError::InputError(const SourceLocation& where, const std::string& keyPath, 
     : std::runtime_error(compose(where, keyPath, message)), keyPath_(keyPath), reason_(message) {}
 
 std::string formatNumber(double value) {
+  // The fewest digits that read back the same; but %g writes 80 at one digit as "8e+01", so a
+  // number from 1e-4 up to 1e15 takes the digits it needs to be written out ("80", "1500").
+  const bool plain = std::abs(value) >= 1e-4 && std::abs(value) < 1e15;
   char buffer[32];
   for (int precision = 1; precision <= 17; ++precision) {
     std::snprintf(buffer, sizeof buffer, "%.*g", precision, value);
-    if (std::strtod(buffer, nullptr) == value) break;
+    if (std::strtod(buffer, nullptr) == value && !(plain && std::strchr(buffer, 'e'))) break;
   }
   return buffer;
 }

@@ -83,7 +83,7 @@ INSTANTIATE_TEST_SUITE_P(
                  ":3: tasks.valve.initial_posture[1]: joint Shoulder at 3 is outside its limits"},
         BadWorld{"unknown_waypoint", "tasks:\n  valve:\n    waypoints: {pre_manipulaton: -0.07}\n",
                  ":3: tasks.valve.waypoints.pre_manipulaton: unknown key (did you mean 'pre_manipulation'?)"},
-        BadWorld{"turbidity", "vision:\n  water:\n    turbidity: -1\n", ":3: vision.water.turbidity: must be in [0, 2e+01], got -1"},
+        BadWorld{"turbidity", "vision:\n  water:\n    turbidity: -1\n", ":3: vision.water.turbidity: must be in [0, 20], got -1"},
         BadWorld{"refinement", "vision:\n  detector:\n    corner_refinement: sharp\n", ":3: vision.detector.corner_refinement: 'sharp' is not one of"},
         BadWorld{"threshold_windows", "vision:\n  detector:\n    threshold_window_min: 31\n    threshold_window_max: 21\n",
                  ":4: vision.detector.threshold_window_max: must not be below threshold_window_min"},
