@@ -1,10 +1,10 @@
 // panelsim.run and what it returns: the outcome, the phases, the waypoint errors and contacts as
 // Python objects (the fields of `panelsim run`'s trial.json), the timeseries as numpy arrays (the
 // columns of its timeseries.csv), with no file in between.
-#include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include "arrays.hpp"
 #include "bindings.hpp"
 #include "trial_api.hpp"
 
@@ -61,7 +61,7 @@ void bindRun(py::module_& m) {
   py::class_<mission::ObjectBelief>(m, "ObjectBelief", "Where the robot believed a task's object was, from a time on (trial.json's object_beliefs).")
       .def_readonly("task", &mission::ObjectBelief::task)
       .def_readonly("time", &mission::ObjectBelief::time, "s of simulated time, from which the robot held this belief")
-      .def_property_readonly("bMo", [](const mission::ObjectBelief& b) { return Eigen::Matrix4d(b.bMo.matrix()); },
+      .def_property_readonly("bMo", [](const mission::ObjectBelief& b) { return poseArray(b.bMo); },
                              "4×4 homogeneous transform of the object in the arm's base frame (m), as the robot believed it");
   py::class_<RunResult>(m, "RunResult", "One intervention: what `panelsim run` writes to trial.json and timeseries.csv.")
       .def_property_readonly("success", [](const RunResult& r) { return r.trial.success(); }, "every task run succeeded")

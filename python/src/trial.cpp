@@ -3,6 +3,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include "arrays.hpp"
 #include "bindings.hpp"
 #include "core/error.hpp"
 #include "trial_api.hpp"
@@ -14,15 +15,6 @@ namespace {
 
 py::array_t<double> vectorArray(const model::JointVector& v) { return py::array_t<double>(static_cast<py::ssize_t>(v.size()), v.data()); }
 py::array_t<double> vec3Array(const core::Vec3& v) { return py::array_t<double>(3, v.data()); }
-
-// A pose as its 4×4 homogeneous matrix (row-major, as numpy prints it).
-py::array_t<double> poseArray(const core::Pose& pose) {
-  py::array_t<double> a({4, 4});
-  auto m = a.mutable_unchecked<2>();
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) m(r, c) = pose.matrix()(r, c);
-  return a;
-}
 
 py::dict measurementsDict(const model::Measurements& m) {
   py::dict d;
