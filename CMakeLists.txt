@@ -66,6 +66,12 @@ include(cmake/Package.cmake)  # libpanelsim.so and what `cmake --install` writes
 
 if(PANELSIM_BUILD_TESTS)
   enable_testing()
+  # Each build tree's tests write their scratch files (temp_directory_path) under its own tmp/, so
+  # two suites run at once (the Release and the sanitizer build, two worktrees) never share a file.
+  # ctest reads this before it starts a test; the tests inherit its environment.
+  file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/tmp)
+  file(WRITE ${PROJECT_BINARY_DIR}/test_tmpdir.cmake "set(ENV{TMPDIR} \"${PROJECT_BINARY_DIR}/tmp\")\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${PROJECT_BINARY_DIR}/test_tmpdir.cmake)
   add_subdirectory(tests)
 endif()
 if(PANELSIM_FUZZ)
