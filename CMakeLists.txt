@@ -34,7 +34,8 @@ add_library(panelsim_bullet INTERFACE)
 target_include_directories(panelsim_bullet SYSTEM INTERFACE ${BULLET_ROOT_DIR}/${BULLET_INCLUDE_DIR})
 target_compile_definitions(panelsim_bullet INTERFACE BT_USE_DOUBLE_PRECISION)
 target_link_libraries(panelsim_bullet INTERFACE BulletDynamics-float64 BulletCollision-float64 LinearMath-float64)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d aruco)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc calib3d aruco)  # no imgcodecs: sensing writes PNGs with libpng
+find_package(PNG REQUIRED)
 find_package(fcl 0.7 REQUIRED)
 find_package(ompl 1.5 REQUIRED)  # its config adds Boost serialization/filesystem/system and libode
 
@@ -46,7 +47,7 @@ panelsim_layer(core     LIBS Eigen3::Eigen yaml-cpp)
 panelsim_layer(model    LAYERS core LIBS ${urdfdom_LIBRARIES} assimp::assimp)
 target_include_directories(panelsim_model SYSTEM PUBLIC ${urdfdom_INCLUDE_DIRS})
 panelsim_layer(physics  LAYERS model LIBS panelsim_bullet)
-panelsim_layer(sensing  LAYERS model LIBS ${OpenCV_LIBS})
+panelsim_layer(sensing  LAYERS model LIBS ${OpenCV_LIBS} PNG::PNG)
 target_include_directories(panelsim_sensing SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 panelsim_layer(control  LAYERS model)
 panelsim_layer(planning LAYERS model LIBS fcl ${OMPL_LIBRARIES})

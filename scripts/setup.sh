@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 PACKAGES="cmake g++ make ccache pkg-config
   libeigen3-dev libyaml-cpp-dev liburdfdom-dev libassimp-dev nlohmann-json3-dev libcli11-dev
   libbullet-dev libbullet-extras-dev
-  libopencv-dev libopencv-contrib-dev
+  libopencv-dev libopencv-contrib-dev libpng-dev
   libompl-dev libfcl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev libode-dev ompl-demos
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-matplotlib python3-numpy python3-pandas python3-statsmodels

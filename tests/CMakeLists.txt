@@ -22,6 +22,9 @@ endfunction()
 foreach(layer core model physics sensing control planning sim mission trial study)
   panelsim_layer_tests(${layer})
 endforeach()
+# The tests read PNGs back with OpenCV's imgcodecs, which the project itself does not link (it
+# writes them with libpng): a second library reading what the first wrote.
+target_link_libraries(test_sensing PRIVATE opencv_imgcodecs)
 
 # The visual kinematic controller fed by the sensing layer's detections: two layers that no layer
 # links together (the sim clock will), so their test has a binary of its own. No Bullet.
@@ -37,7 +40,7 @@ gtest_discover_tests(test_vision_loop DISCOVERY_TIMEOUT 60)
 # in Debian's headless Chromium, driven by playwright-core (web/node_modules, scripts/setup.sh).
 file(GLOB replay_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/replay/*_test.cpp)
 add_executable(test_replay ${replay_sources})
-target_link_libraries(test_replay PRIVATE panelsim_replay GTest::gtest GTest::gtest_main)
+target_link_libraries(test_replay PRIVATE panelsim_replay opencv_imgcodecs GTest::gtest GTest::gtest_main)
 target_include_directories(test_replay PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 set(PANELSIM_REPLAY_RUNS ${CMAKE_CURRENT_BINARY_DIR}/replay_runs)
 target_compile_definitions(test_replay PRIVATE PANELSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PANELSIM_REPLAY_RUNS="${PANELSIM_REPLAY_RUNS}")

@@ -28,7 +28,7 @@ set(robot_side control planning mission)
 set(truth_headers model/world.hpp model/deviations.hpp model/true_state.hpp)
 # Third-party headers, by include prefix, and the only layers that may include them.
 set(owners "btBullet|Bullet|BulletDynamics|BulletCollision|LinearMath=physics"
-           "opencv2=sensing" "fcl/=planning" "ompl/=planning"
+           "opencv2|png.h=sensing" "fcl/=planning" "ompl/=planning"
            "urdf_|console_bridge=model" "assimp/=model")
 
 # The project headers a file includes, as written ("model/world.hpp").

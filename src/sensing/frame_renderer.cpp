@@ -2,8 +2,8 @@
 
 #include <opencv2/aruco.hpp>
 #include <opencv2/core/hal/intrin.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <png.h>
 
 #include <algorithm>
 #include <cmath>
@@ -296,14 +296,23 @@ void FrameRenderer::render(const model::TrueState& state, const Visibility* visi
   }
 }
 
+// libpng's simplified writer, not OpenCV's imgcodecs: Debian's imgcodecs loads about 120 more
+// shared libraries (GDAL, GDCM, ...) into every process that links it, about 0.2 s of CPU at each
+// start of the CLI, the Python module and each test, for the one command that writes a PNG.
 void writePng(const cv::Mat& image, const std::filesystem::path& file) {
-  bool written = false;
-  try {
-    written = cv::imwrite(file.string(), image);
-  } catch (const cv::Exception& e) {
-    throw core::InputError({file.string(), 0}, "", std::string("cannot write the PNG: ") + e.what());
+  if (image.depth() != CV_8U || (image.channels() != 1 && image.channels() != 3))
+    throw std::invalid_argument("writePng: an 8-bit grey or BGR image, got type " + std::to_string(image.type()));
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  png.width = static_cast<png_uint_32>(image.cols);
+  png.height = static_cast<png_uint_32>(image.rows);
+  png.format = image.channels() == 1 ? PNG_FORMAT_GRAY : PNG_FORMAT_BGR;
+  const auto rowStride = static_cast<png_int_32>(image.step1());  // in 8-bit components
+  if (!png_image_write_to_file(&png, file.string().c_str(), 0, image.data, rowStride, nullptr)) {
+    const std::string why = png.message;
+    png_image_free(&png);
+    throw core::InputError({file.string(), 0}, "", "cannot write the PNG: " + why);
   }
-  if (!written) throw core::InputError({file.string(), 0}, "", "cannot write the PNG");
 }
 
 }  // namespace panelsim::sensing

@@ -7,6 +7,7 @@
 
 #include <set>
 
+#include "core/error.hpp"
 #include "sensing/camera_sensor.hpp"
 #include "sensing/marker_detector.hpp"
 #include "sensing/test_support.hpp"
@@ -50,6 +51,28 @@ TEST(FrameRenderer, WritesAPngInWhichTheMarkersAreDetectedBack) {
   std::set<std::string> found;
   for (const auto& [marker, corners] : detector.detect(back)) found.insert(sensor.markers().spec(marker).name);
   EXPECT_EQ(found, (std::set<std::string>{"gripper", "valve_marker", "hotstab_marker"}));
+}
+
+TEST(FrameRenderer, AGreyPngReadsBackPixelForPixelAndAnUnwritableOneIsNamed) {
+  // libpng writes, OpenCV's imgcodecs reads: the rows' stride and the grey format agree.
+  cv::Mat grey(48, 64, CV_8UC1);
+  for (int r = 0; r < grey.rows; ++r)
+    for (int c = 0; c < grey.cols; ++c) grey.at<std::uint8_t>(r, c) = static_cast<std::uint8_t>(r * 5 + c);
+  const cv::Mat inner = grey(cv::Rect(3, 2, 40, 30));  // not continuous: the stride is the parent's
+  const auto file = std::filesystem::temp_directory_path() / "panelsim_frame_renderer_grey.png";
+  sensing::writePng(inner, file);
+  const cv::Mat back = cv::imread(file.string(), cv::IMREAD_UNCHANGED);
+  std::filesystem::remove(file);
+  ASSERT_EQ(back.type(), CV_8UC1);
+  EXPECT_EQ(cv::norm(back, inner, cv::NORM_INF), 0.0);
+
+  const auto nowhere = std::filesystem::temp_directory_path() / "panelsim_no_such_dir" / "frame.png";
+  try {
+    sensing::writePng(grey, nowhere);
+    FAIL() << "wrote into a folder that does not exist";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(nowhere.string() + ": cannot write the PNG"), std::string::npos) << e.what();
+  }
 }
 
 TEST(FrameRenderer, WaterTakesContrastAway) {
