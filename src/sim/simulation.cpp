@@ -85,6 +85,7 @@ void Simulation::report(const Telemetry& telemetry) {
   row.waterVelocity = truth.currentVelocity;
   row.valveAngle = truth.valveAngle;
   row.connectorDepth = truth.connectorDepth;
+  row.insertionForce = truth.insertionForce;
   row.grasp = truth.grasp;
   // A frame's detections count once: on the first row at its instant (a phase that took no time
   // shares the instant with the next phase's first tick).

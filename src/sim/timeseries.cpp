@@ -64,6 +64,7 @@ std::vector<Column> columns(const model::ArmModel& arm) {
   for (int k = 0; k < 3; ++k) c.push_back({std::string("base_d") + "xyz"[k] + "_m", 6, [k](R r) { return r.baseDisplacement[k]; }, {}});
   c.push_back({"valve_angle_rad", 6, [](R r) { return r.valveAngle; }, {}});
   c.push_back({"connector_depth_m", 6, [](R r) { return r.connectorDepth; }, {}});
+  c.push_back({"insertion_force_n", 2, [](R r) { return r.insertionForce; }, {}});
   c.push_back({"detections", 0, [](R r) { return static_cast<double>(r.detections); }, {}});
   c.push_back({"grasp", -1, {}, [](R r) { return std::string(graspName(r.grasp)); }});
   c.push_back({"est_jaw", 6, [](R r) { return r.robot.estimatedJaw; }, {}});
@@ -206,6 +207,7 @@ std::vector<TimeseriesRow> readTimeseries(const std::filesystem::path& file, con
     for (int k = 0; k < 3; ++k) r.baseDisplacement[k] = f.number(c++);
     r.valveAngle = f.number(c++);
     r.connectorDepth = f.number(c++);
+    r.insertionForce = f.number(c++);
     r.detections = static_cast<int>(f.number(c++));
     const std::string& grasp = f.text(c++);
     if (grasp != "none" && grasp != "valve" && grasp != "hotstab") throw core::InputError({where, number}, "grasp", "'" + grasp + "' is not none, valve or hotstab");

@@ -22,6 +22,7 @@ struct TimeseriesRow {
   core::Vec3 baseDisplacement = core::Vec3::Zero();
   double valveAngle = 0.0;
   double connectorDepth = 0.0;
+  double insertionForce = 0.0;   // N, the socket's push back along its axis (truth; see model::TrueState)
   int detections = 0;            // markers detected in this tick's frame (0 without one, or when
                                  // an earlier row at the same time counted them)
   model::GraspTarget grasp = model::GraspTarget::None;
@@ -32,7 +33,7 @@ struct TimeseriesRow {
 
 // Columns: time, task, phase, true_<joint>, est_<joint>, cmd_<joint> (rad/s), true_jaw,
 // gripper_cmd, wrist_current_A, ee_error_m, base_dx_m, base_dy_m, base_dz_m, valve_angle_rad,
-// connector_depth_m, detections, grasp (none, valve, hotstab), est_jaw, then poses as x y z (m)
+// connector_depth_m, insertion_force_n, detections, grasp (none, valve, hotstab), est_jaw, then poses as x y z (m)
 // and a unit quaternion qx qy qz qw: vehicle_* (wMa), connector_* (wMh), water_vx/vy/vz_mps, the
 // robot's believed object believed_object_* (bMo, empty until located) and its waypoint target
 // target_x/y/z_m (base frame, empty when not servoing). Joint names are the URDF's.

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <vector>
 
 #include "cli/run.hpp"
 
@@ -22,7 +23,7 @@ std::string expectedHeader() {
   std::string h = "time,task,phase";
   for (const char* prefix : {"true_", "est_", "cmd_"})
     for (const char* joint : {"Slew", "Shoulder", "Elbow", "JawRotate"}) h += std::string(",") + prefix + joint;
-  h += ",true_jaw,gripper_cmd,wrist_current_A,ee_error_m,base_dx_m,base_dy_m,base_dz_m,valve_angle_rad,connector_depth_m,detections,grasp,est_jaw";
+  h += ",true_jaw,gripper_cmd,wrist_current_A,ee_error_m,base_dx_m,base_dy_m,base_dz_m,valve_angle_rad,connector_depth_m,insertion_force_n,detections,grasp,est_jaw";
   for (const char* body : {"vehicle_", "connector_"})
     for (const char* f : {"x", "y", "z", "qx", "qy", "qz", "qw"}) h += std::string(",") + body + f;
   h += ",water_vx_mps,water_vy_mps,water_vz_mps";
@@ -216,4 +217,26 @@ TEST(Run, ThePapersFlowRunsBothTasksAndLeavesTheValveShortOfOpen) {
   for (const auto& b : j.at("object_beliefs")) ++(b.at("task") == "valve" ? valveBeliefs : hotstabBeliefs);
   EXPECT_GT(valveBeliefs, 10);
   EXPECT_GT(hotstabBeliefs, 10);
+  // The socket's push, tick by tick: its greatest value over the hot-stab's rows is the task's peak.
+  std::istringstream csv(readFile(dir / "timeseries.csv"));
+  std::string line;
+  std::getline(csv, line);
+  const auto fieldsOf = [](const std::string& l) {
+    std::vector<std::string> f(1);
+    for (const char c : l) {
+      if (c == ',') f.emplace_back();
+      else f.back().push_back(c);
+    }
+    return f;
+  };
+  const std::vector<std::string> header = fieldsOf(line);
+  const auto column = [&](const std::string& name) { return std::find(header.begin(), header.end(), name) - header.begin(); };
+  ASSERT_LT(column("insertion_force_n"), static_cast<long>(header.size()));
+  double peak = 0.0;
+  while (std::getline(csv, line)) {
+    const std::vector<std::string> f = fieldsOf(line);
+    if (f[column("task")] == "hotstab") peak = std::max(peak, std::stod(f[column("insertion_force_n")]));
+  }
+  EXPECT_GT(peak, 1.0);
+  EXPECT_NEAR(peak, hotstab.at("insertion_force_n").get<double>(), 0.01);
 }

@@ -38,6 +38,7 @@ sim::TimeseriesRow row(double t, bool believes) {
   r.wristCurrent = 0.7;
   r.valveAngle = 0.4;
   r.connectorDepth = 0.05;
+  r.insertionForce = 86.25;
   r.detections = 2;
   r.grasp = model::GraspTarget::HotStab;
   r.wMa = core::makePose({0.01, -0.02, 0.03}, {0.01, 0.02, 0.5});
@@ -82,6 +83,9 @@ TEST(Timeseries, ReadsBackWhatItWrote) {
     EXPECT_TRUE(b.trueJoints.isApprox(a.trueJoints, 1e-6));
     EXPECT_TRUE(b.robot.estimatedJoints.isApprox(a.robot.estimatedJoints, 1e-6));
     EXPECT_NEAR(b.robot.estimatedJaw, a.robot.estimatedJaw, 1e-6);
+    EXPECT_NEAR(b.valveAngle, a.valveAngle, 1e-6);
+    EXPECT_NEAR(b.connectorDepth, a.connectorDepth, 1e-6);
+    EXPECT_NEAR(b.insertionForce, a.insertionForce, 1e-2);
     EXPECT_EQ(b.grasp, a.grasp);
     EXPECT_EQ(b.detections, a.detections);
     EXPECT_TRUE(b.wMa.isApprox(a.wMa, 1e-5));

@@ -225,6 +225,22 @@ TEST(Intervention, WithoutRelocationTheHotStabFollowsThePapersFlow) {
   EXPECT_EQ(phaseNames(r, "hotstab"), paper);
 }
 
+// On the fixed tank the plug's push ends on a stall (its waypoint lies 1 cm past the seat): the arm
+// holds the seated connector against the seat at its torque limits, so the peak insertion force is
+// the arm's stall force through its Jacobian, ~460 N here, and halves with the torque limits.
+TEST(Intervention, TheSeatedPlugsPeakForceIsTheArmsStallForceAndScalesWithItsTorqueLimits) {
+  const std::vector<model::Task> hotstab{model::Task::HotStab};
+  const auto peak = [&](const std::vector<model::Override>& overrides) {
+    const trial::TrialResult r = run(loadWorld("tank", overrides), hotstab, 1).result;
+    EXPECT_TRUE(r.success()) << describe(r);
+    return r.tasks.at(0).peakInsertionForce;
+  };
+  const double full = peak({});
+  const double half = peak({{"arm.torque_limit", "[30, 60, 40, 7.5]"}});
+  EXPECT_GT(full, 300.0);
+  EXPECT_NEAR(half / full, 0.5, 0.02) << full << " N with the URDF's limits, " << half << " N with half";
+}
+
 // The protective bar of tank_obstacle is a body of the physics: the straight (direct) approach
 // runs into it and the referee fails the valve with the link and the bar; the planned approach
 // goes round it and touches nothing (seed 1; results/approach/obstacle measures how often).
