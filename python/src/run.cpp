@@ -6,6 +6,7 @@
 
 #include "arrays.hpp"
 #include "bindings.hpp"
+#include "servo.hpp"
 #include "trial_api.hpp"
 
 namespace py = pybind11;
@@ -82,18 +83,20 @@ void bindRun(py::module_& m) {
 
   m.def("run",
         [](const WorldHandle& world, const std::string& task, std::uint64_t seed, const std::optional<std::string>& vision,
-           const std::optional<bool>& vkc, const std::optional<std::string>& approach, double timeLimit, const std::string& flow) {
+           const std::optional<bool>& vkc, const std::optional<std::string>& approach, double timeLimit, const std::string& flow,
+           const py::object& servo) {
           const WorldHandle w = withRunOptions(world, flow, vision, vkc, approach);
           const std::vector<model::Task> tasks = tasksNamed(task);
+          std::shared_ptr<const control::ArmServo> armServo = pythonServo(servo);
           TrialOutput out;
           {
             py::gil_scoped_release release;
-            out = runTrial(w, tasks, seed, timeLimit);
+            out = runTrial(w, tasks, seed, timeLimit, std::move(armServo));
           }
           return RunResult{std::move(out.result), timeseriesDict(out.timeseries)};
         },
         py::arg("world"), py::arg("task") = "both", py::arg("seed") = 1, py::arg("vision") = py::none(), py::arg("vkc") = py::none(),
-        py::arg("approach") = py::none(), py::arg("time_limit") = 600.0, py::arg("flow") = "project",
+        py::arg("approach") = py::none(), py::arg("time_limit") = 600.0, py::arg("flow") = "project", py::arg("servo") = py::none(),
         R"(Runs one intervention, as `panelsim run` does, and returns a RunResult.
 
 world:      a World from load_world().
@@ -104,6 +107,12 @@ vkc:        False switches the visual kinematic controller off, as --no-vkc (def
 approach:   'planned' or 'direct' (default: the world's controller.approach), as --approach.
 time_limit: s of simulated time for the whole trial (default 600), as --time-limit.
 flow:       'project' (the world's keys) or 'paper' (the seed paper's procedure), as --flow.
+servo:      your own arm servo in place of the robot's Cartesian one: a callable
+            servo(q, target, wrist_roll) -> joint velocities (rad/s, one per arm joint), given the
+            joints the robot believes (numpy, rad), the point to move the tip to (numpy, m, arm
+            base frame) and the wrist roll to hold (rad). It is part of the robot: use the robot's
+            model of its arm (World.robot_tip_pose, World.robot_tip_jacobian), never the truth.
+            What it raises ends the trial and is raised here.
 
 The result: success, seed, simulated_time, tasks (TaskOutcome: task, success, failed_phase,
 reason, duration), phases (Phase: task, name, start, end, ok, reason), waypoint_errors

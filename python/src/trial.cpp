@@ -6,6 +6,7 @@
 #include "arrays.hpp"
 #include "bindings.hpp"
 #include "core/error.hpp"
+#include "servo.hpp"
 #include "trial_api.hpp"
 
 namespace py = pybind11;
@@ -70,14 +71,15 @@ The robot's software runs on a thread of its own in lockstep with the caller (on
 a time), so the numbers do not depend on how the trial is stepped.)")
       .def(py::init([](const WorldHandle& world, const std::string& task, std::uint64_t seed, const std::optional<std::string>& vision,
                        const std::optional<bool>& vkc, const std::optional<std::string>& approach, double timeLimit,
-                       const std::string& flow) {
-             return makeTrial(withRunOptions(world, flow, vision, vkc, approach), tasksNamed(task), seed, timeLimit);
+                       const std::string& flow, const py::object& servo) {
+             return makeTrial(withRunOptions(world, flow, vision, vkc, approach), tasksNamed(task), seed, timeLimit, pythonServo(servo));
            }),
            py::arg("world"), py::arg("task") = "both", py::arg("seed") = 1, py::arg("vision") = py::none(), py::arg("vkc") = py::none(),
-           py::arg("approach") = py::none(), py::arg("time_limit") = 600.0, py::arg("flow") = "project",
+           py::arg("approach") = py::none(), py::arg("time_limit") = 600.0, py::arg("flow") = "project", py::arg("servo") = py::none(),
            R"(Sets up a trial at time 0, the arm in the first task's initial posture, nothing run yet.
 The arguments are panelsim.run's: world, task ('valve', 'hotstab', 'both'), seed, vision,
-vkc, approach, time_limit, flow. Bad input raises panelsim.InputError.)")
+vkc, approach, time_limit, flow, servo (your own arm servo, see panelsim.run). Bad input raises
+panelsim.InputError; what the servo raises, step() and run() raise.)")
       .def("step", [](trial::Trial& t) {
              py::gil_scoped_release release;
              return t.step();

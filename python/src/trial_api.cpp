@@ -35,23 +35,26 @@ WorldHandle withRunOptions(const WorldHandle& world, const std::string& flow, co
 
 namespace {
 
-trial::InterventionOptions recordedWithin(double timeLimit) {
+trial::InterventionOptions recordedWithin(double timeLimit, std::shared_ptr<const control::ArmServo> servo) {
   if (!(timeLimit > 0.0)) throw core::InputError({}, "time_limit", "must be > 0, got " + core::formatNumber(timeLimit));
   trial::InterventionOptions options;
   options.timeLimit = timeLimit;
   options.record = true;
+  options.servo = std::move(servo);
   return options;
 }
 
 }  // namespace
 
-TrialOutput runTrial(const WorldHandle& world, const std::vector<model::Task>& tasks, std::uint64_t seed, double timeLimit) {
-  trial::Intervention run = trial::runIntervention(world.world, tasks, seed, recordedWithin(timeLimit));
+TrialOutput runTrial(const WorldHandle& world, const std::vector<model::Task>& tasks, std::uint64_t seed, double timeLimit,
+                     std::shared_ptr<const control::ArmServo> servo) {
+  trial::Intervention run = trial::runIntervention(world.world, tasks, seed, recordedWithin(timeLimit, std::move(servo)));
   return {std::move(run.result), sim::timeseriesColumns(world.world->arm, run.timeseries)};
 }
 
-std::unique_ptr<trial::Trial> makeTrial(const WorldHandle& world, const std::vector<model::Task>& tasks, std::uint64_t seed, double timeLimit) {
-  return std::make_unique<trial::Trial>(world.world, tasks, seed, recordedWithin(timeLimit));
+std::unique_ptr<trial::Trial> makeTrial(const WorldHandle& world, const std::vector<model::Task>& tasks, std::uint64_t seed, double timeLimit,
+                                        std::shared_ptr<const control::ArmServo> servo) {
+  return std::make_unique<trial::Trial>(world.world, tasks, seed, recordedWithin(timeLimit, std::move(servo)));
 }
 
 StudyRows runStudy(const std::filesystem::path& file, int trials, int threads, const std::filesystem::path& out, bool progress) {

@@ -36,11 +36,14 @@ struct TrialOutput {
 WorldHandle withRunOptions(const WorldHandle& world, const std::string& flow, const std::optional<std::string>& vision,
                            const std::optional<bool>& vkc, const std::optional<std::string>& approach);
 
-// One intervention, recorded, as `panelsim run` runs it.
-TrialOutput runTrial(const WorldHandle& world, const std::vector<model::Task>& tasks, std::uint64_t seed, double timeLimit);
+// One intervention, recorded, as `panelsim run` runs it; with a servo, the user's in place of the
+// robot's Cartesian one (null: the robot's).
+TrialOutput runTrial(const WorldHandle& world, const std::vector<model::Task>& tasks, std::uint64_t seed, double timeLimit,
+                     std::shared_ptr<const control::ArmServo> servo);
 
 // The same trial, not yet started, for its caller to step (recorded as well).
-std::unique_ptr<trial::Trial> makeTrial(const WorldHandle& world, const std::vector<model::Task>& tasks, std::uint64_t seed, double timeLimit);
+std::unique_ptr<trial::Trial> makeTrial(const WorldHandle& world, const std::vector<model::Task>& tasks, std::uint64_t seed, double timeLimit,
+                                        std::shared_ptr<const control::ArmServo> servo);
 
 // A study as `panelsim study FILE --trials N --threads T --out OUT` runs it (trials < 0: the
 // file's count), without its summary: trials.csv and study.json in `out`. Returns trials.csv's

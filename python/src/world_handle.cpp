@@ -1,6 +1,8 @@
 #include "world_handle.hpp"
 
 #include "core/data_dir.hpp"
+#include "core/error.hpp"
+#include "model/kinematics.hpp"
 
 namespace panelsim::python {
 
@@ -17,6 +19,27 @@ WorldHandle withOverrides(const WorldHandle& world, const std::vector<model::Ove
   std::vector<model::Override> all = world.overrides;
   all.insert(all.end(), extra.begin(), extra.end());
   return loadWorld(world.file, all);
+}
+
+namespace {
+
+// The joints as the robot's arm takes them, checked for their count first.
+model::JointVector armJoints(const model::ArmModel& arm, const std::vector<double>& q) {
+  if (static_cast<int>(q.size()) != arm.dof())
+    throw core::InputError({}, "q", std::to_string(q.size()) + " values for an arm of " + std::to_string(arm.dof()) + " joints");
+  return Eigen::Map<const Eigen::VectorXd>(q.data(), arm.dof());
+}
+
+}  // namespace
+
+core::Pose robotTipPose(const WorldHandle& world, const std::vector<double>& q) {
+  const model::ArmModel& arm = world.world->robot->arm;
+  return model::tipPose(arm, armJoints(arm, q));
+}
+
+model::Jacobian robotTipJacobian(const WorldHandle& world, const std::vector<double>& q) {
+  const model::ArmModel& arm = world.world->robot->arm;
+  return model::tipJacobian(arm, armJoints(arm, q));
 }
 
 }  // namespace panelsim::python

@@ -23,4 +23,11 @@ WorldHandle loadWorld(const std::filesystem::path& file, const std::vector<model
 // The same world loaded again with `extra` after its own overrides (they win).
 WorldHandle withOverrides(const WorldHandle& world, const std::vector<model::Override>& extra);
 
+// The robot's model of its arm (as drawn: the world's deviations are the truth's, not the
+// robot's), for a servo of the user's own: the tip's pose bMe and its geometric Jacobian in the
+// arm base frame (rows: linear, then angular velocity). q must have one value per arm joint (an
+// InputError naming `q` otherwise).
+core::Pose robotTipPose(const WorldHandle& world, const std::vector<double>& q);
+model::Jacobian robotTipJacobian(const WorldHandle& world, const std::vector<double>& q);
+
 }  // namespace panelsim::python

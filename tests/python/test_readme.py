@@ -38,6 +38,13 @@ def test_the_stepping_example_runs():
     assert last.startswith("True [('valve', '')] peak wrist current ")
 
 
+def test_the_own_servo_example_runs():
+    out = subprocess.run(["/usr/bin/python3", "-c", block("Use it from Python", "python", 2)], cwd=SOURCE, capture_output=True, text=True,
+                         env=os.environ)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.startswith("True [('turn_right', ")
+
+
 def test_the_cpp_examples_are_the_examples():
     assert block("Use it from C++", "cpp", 1) == (SOURCE / "examples" / "own_controller" / "own_controller.cpp").read_text()
     assert block("Use it from C++", "cmake") == (SOURCE / "examples" / "run_valve" / "CMakeLists.txt").read_text()
