@@ -11,16 +11,17 @@ SLURM_SPOOL=""
 
 slurm_log() { echo "slurm_cluster: $*" >&2; }
 
-# Waits until `$@` succeeds, polling every 0.2 s, at most $1 seconds; 1 with a message if never.
+# Waits until `$@` succeeds, polling every 0.2 s, for at most $1 seconds of wall time (a deadline
+# on the clock, not a count of polls: a slow poll, such as squeue on a busy machine, would stretch
+# a count well past its limit); 1 with a message if never, or at once if a daemon died.
 slurm_wait_for() {
   limit=$1; what=$2; shift 2
-  tries=$((limit * 5))
+  deadline=$(($(date +%s) + limit))
   while ! "$@" >/dev/null 2>&1; do
     for pid in $SLURM_PIDS; do
       kill -0 "$pid" 2>/dev/null || { slurm_log "a daemon (pid $pid) died while waiting for $what"; return 1; }
     done
-    tries=$((tries - 1))
-    if [ "$tries" -le 0 ]; then
+    if [ "$(date +%s)" -ge "$deadline" ]; then
       slurm_log "gave up after ${limit} s waiting for $what"
       return 1
     fi

@@ -4,8 +4,9 @@
 #                                          rows must equal a one-process run of the same study
 #   study_slurm_test.sh requeue PANELSIM   the same, with shard 1 requeued by Slurm once its first
 #                                          trial is in: it resumes, and nothing is lost or duplicated
-# Exit 77 (a skip) when Slurm cannot run here. Every wait is on a condition, bounded, and fails
-# with what it was waiting for; the daemons are stopped by pid on any exit.
+# Exit 77 (a skip) when Slurm cannot run here. Every wait is on a condition, bounded by wall time
+# (the bounds add up to well under the CTest's TIMEOUT), and fails with what it was waiting for;
+# the daemons are stopped by pid on any exit.
 set -eu
 mode=$1
 panelsim=$2
@@ -49,20 +50,30 @@ array=$(squeue --noheader --name=panelsim-study --format=%F | head -1)
 
 rows() { [ -f "$1" ] && tail -n +2 "$1" | grep -c . || echo 0; }
 if [ "$mode" = requeue ]; then
-  slurm_wait_for 600 "shard 1's first trial" sh -c "[ \$(tail -n +2 '$out/shard-1/trials.csv' 2>/dev/null | grep -c .) -ge 1 ]" ||
+  slurm_wait_for 300 "shard 1's first trial" sh -c "[ \$(tail -n +2 '$out/shard-1/trials.csv' 2>/dev/null | grep -c .) -ge 1 ]" ||
     fail "shard 1 wrote no trial (log: $(tail -3 "$out/logs/shard-1.log" 2>/dev/null))"
   before=$(rows "$out/shard-1/trials.csv")
   [ "$before" -lt 3 ] || fail "shard 1 finished before it could be requeued"
   scontrol requeue "${array}_1"
-  # Slurm makes a requeued job eligible only 2 minutes later; release it at once, as an admin may.
-  slurm_wait_for 60 "shard 1 to be pending again" sh -c "scontrol show job '${array}_1' | grep -q JobState=PENDING"
-  scontrol update jobid="${array}_1" StartTime=now
+  # Slurm makes a requeued job eligible only 2 minutes later; release it sooner, as an admin may,
+  # but not within the second its old run was killed: slurmd refuses a launch whose credential is
+  # not newer (in whole seconds) than the job's revocation ("Job credential revoked"), and the
+  # shard is then held for good, with the merge waiting on it. The kill came before the job was
+  # pending again, so a start one second after that is always later than the revocation.
+  slurm_wait_for 60 "shard 1 to be pending again" sh -c "scontrol show job '${array}_1' | grep -q JobState=PENDING" ||
+    fail "shard 1 was not requeued: $(scontrol show job "${array}_1" | grep -o 'JobState=[^ ]*')"
+  scontrol update jobid="${array}_1" StartTime=now+1
   echo "requeued shard 1 after $before of its 3 trials"
 fi
 
-# The merge job runs once both shards succeeded; wait for it to leave the queue.
-slurm_wait_for 900 "the merge job to finish" sh -c '[ -z "$(squeue --noheader --name=panelsim-merge,panelsim-study)" ]' ||
-  fail "the study did not finish: $(squeue)"
+# The merge job runs once both shards succeeded; wait for it to leave the queue. A job that can
+# never run (a shard held after a failed launch, a merge whose dependency can no longer be met)
+# ends the wait at once with what it is, rather than when the wait gives up.
+never_runs() { squeue --noheader --format='%i %j %T %r' | grep -i -E 'held|DependencyNeverSatisfied'; }
+finished_or_stuck() { [ -z "$(squeue --noheader --name=panelsim-merge,panelsim-study)" ] || never_runs; }
+slurm_wait_for 600 "the merge job to finish" finished_or_stuck || fail "the study did not finish: $(squeue)"
+stuck=$(never_runs || true)
+[ -z "$stuck" ] || fail "a job of the study can never run: $stuck (shard logs: $(tail -n 2 "$out"/logs/shard-*.log 2>/dev/null))"
 [ -f "$out/merged/trials.csv" ] || fail "no merged trials.csv (merge log: $(cat "$out/logs/merge.log" 2>/dev/null))"
 
 # The reference: one process, the same study.
