@@ -83,9 +83,9 @@ if(PANELSIM_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 
-# Not under sanitizers: Debian's python3 cannot load an instrumented module without preloading
-# the sanitizer's runtime.
-if(PANELSIM_SANITIZE)
+# Under sanitizers only where their runtime can be preloaded into Debian's python3, which cannot
+# load an instrumented module otherwise (GCC's address,undefined: cmake/Sanitizers.cmake).
+if(PANELSIM_SANITIZE AND NOT PANELSIM_SANITIZER_PRELOAD)
   set(python_default OFF)
 else()
   set(python_default ON)

@@ -16,5 +16,12 @@ if(PANELSIM_SANITIZE)
   if(PANELSIM_SANITIZE STREQUAL "address,undefined")
     add_compile_options(-fno-sanitize-recover=all)
     add_link_options(-fno-sanitize-recover=all)
+    # What a program built without the sanitizers (Debian's python3) must load first to load an
+    # instrumented library: GCC's shared AddressSanitizer runtime (the Python module's tests
+    # preload it, python/CMakeLists.txt). None with clang, whose runtime is static.
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+                      OUTPUT_VARIABLE PANELSIM_SANITIZER_PRELOAD OUTPUT_STRIP_TRAILING_WHITESPACE)
+    endif()
   endif()
 endif()

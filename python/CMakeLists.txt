@@ -28,11 +28,19 @@ install(FILES ${python_files} DESTINATION ${PANELSIM_INSTALL_PYTHONDIR}/panelsim
 if(PANELSIM_BUILD_TESTS)
   # tests/python/test_<x>.py mirror python/src/<x>.cpp, one CTest each (so that -j runs them side
   # by side); pytest from Debian's python3-pytest.
+  set(environment "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PANELSIM_BINARY=$<TARGET_FILE:panelsim>")
+  if(PANELSIM_SANITIZER_PRELOAD)
+    # The sanitizer build: python3 loads the AddressSanitizer runtime first. Without leak
+    # detection: CPython does not free its own objects at exit (`import json, numpy` alone leaves
+    # 206 KB in 218 blocks), and every stack of a leak starts in the interpreter, so no suppression
+    # could keep the library's leaks apart from python's; the C++ tests check the library's.
+    list(APPEND environment "LD_PRELOAD=${PANELSIM_SANITIZER_PRELOAD}" "ASAN_OPTIONS=detect_leaks=0")
+  endif()
   file(GLOB python_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/python/test_*.py)
   foreach(test ${python_tests})
     get_filename_component(name ${test} NAME_WE)
     string(REGEX REPLACE "^test_" "python_" name ${name})
     add_test(NAME ${name} COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${test} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-    set_tests_properties(${name} PROPERTIES ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PANELSIM_BINARY=$<TARGET_FILE:panelsim>")
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT "${environment}")
   endforeach()
 endif()
