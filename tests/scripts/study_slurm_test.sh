@@ -69,7 +69,7 @@ fi
 # The merge job runs once both shards succeeded; wait for it to leave the queue. A job that can
 # never run (a shard held after a failed launch, a merge whose dependency can no longer be met)
 # ends the wait at once with what it is, rather than when the wait gives up.
-never_runs() { squeue --noheader --format='%i %j %T %r' | grep -i -E 'held|DependencyNeverSatisfied'; }
+never_runs() { squeue --noheader --format='%i %j %T %r' | grep -i -E 'held|_hold|special_exit|DependencyNeverSatisfied'; }
 finished_or_stuck() { [ -z "$(squeue --noheader --name=panelsim-merge,panelsim-study)" ] || never_runs; }
 slurm_wait_for 600 "the merge job to finish" finished_or_stuck || fail "the study did not finish: $(squeue)"
 stuck=$(never_runs || true)
