@@ -15,7 +15,9 @@ namespace panelsim::test {
 
 // Base, except that the second solve() in a process raises `Signal` (the first of each child
 // process bench-planners starts runs normally). Core dumps are turned off first: the crash is
-// the point, not its dump.
+// the point, not its dump. The signal's default action is restored before it is raised: under
+// AddressSanitizer, its SIGSEGV handler would end the child with a report and exit status 1
+// instead, and the run must end as a crash ends without a sanitizer, killed by the signal.
 template <class Base, int Signal>
 class CrashesOnSecondSolve : public Base {
  public:
@@ -25,6 +27,7 @@ class CrashesOnSecondSolve : public Base {
     if (++solves == 2) {
       const rlimit none{0, 0};
       setrlimit(RLIMIT_CORE, &none);
+      std::signal(Signal, SIG_DFL);
       std::raise(Signal);
     }
     return Base::solve(ptc);
