@@ -4,6 +4,8 @@
 # the project's own files, with a dictionary of the words the formats and worlds/README.md use.
 #   scripts/fuzz.sh [SECONDS] [TARGET...]      targets: world_yaml study planner_set
 #                                              trajectory_csv urdf mesh (default: all)
+#   scripts/fuzz.sh --runs N [TARGET...]       each target for N executions instead (a long run:
+#                                              the issue asks for 1000000), with no time limit
 # Prints each target's executions and coverage; exit 1 when a target found anything (a crash,
 # an escaped exception, a sanitizer report, a leak, a hang over 60 s, more than 2 GB of memory),
 # with the input that did it in build-fuzz/findings/TARGET/. Corpora grow in build-fuzz/corpus/
@@ -11,8 +13,15 @@
 set -eu
 cd "$(dirname "$0")/.."
 root=$(pwd)
-seconds=${1:-20}
-[ $# -gt 0 ] && shift
+runs=
+if [ "${1:-}" = --runs ]; then
+  runs=${2:?fuzz: --runs needs a number of executions}
+  shift 2
+  seconds=0
+else
+  seconds=${1:-20}
+  [ $# -gt 0 ] && shift
+fi
 targets=${*:-world_yaml study planner_set trajectory_csv urdf mesh}
 build=${FUZZ_BUILD:-build-fuzz}
 mkdir -p "$build"
@@ -88,16 +97,19 @@ for t in $targets; do
   esac
   log="$build/findings/$t/last.log"
   status=0
-  "$build/tests/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=60 -rss_limit_mb=2048 -print_final_stats=1 \
+  start=$(date +%s)
+  "$build/tests/fuzz/fuzz_$t" -max_total_time="$seconds" ${runs:+-runs=$runs} -timeout=60 -rss_limit_mb=2048 -print_final_stats=1 \
     -dict="$seeds/$d" -artifact_prefix="$build/findings/$t/" "$build/corpus/$t" "$seeds/$t" > "$log" 2>&1 || status=$?
-  runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || true)
-  last=$(grep -E '^#[0-9]+' "$log" | tail -1 | grep -o 'cov: [0-9]* ft: [0-9]*' || true)
+  wall=$(($(date +%s) - start))
+  executed=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || true)
+  last=$(grep -E '^#[0-9]+' "$log" | tail -1 | grep -o 'cov: [0-9]* ft: [0-9]* corp: [0-9]*' || true)
+  peak=$(grep -o 'stat::peak_rss_mb: *[0-9]*' "$log" | grep -o '[0-9]*$' || true)
   if [ "$status" -eq 0 ]; then
     passed=$((passed + 1))
-    echo "fuzz: $t: ${runs:-?} executions in $seconds s, $last, no finding"
+    echo "fuzz: $t: ${executed:-?} executions in $wall s, $last, peak ${peak:-?} MB, no finding"
   else
     failed=$((failed + 1))
-    echo "fuzz: $t: FOUND something after ${runs:-?} executions (exit $status); the input is in $build/findings/$t/:" >&2
+    echo "fuzz: $t: FOUND something after ${executed:-?} executions (exit $status); the input is in $build/findings/$t/:" >&2
     grep -E 'ERROR|SUMMARY|fuzz:|runtime error|==[0-9]+==' "$log" | head -15 >&2
   fi
 done
