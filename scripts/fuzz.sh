@@ -4,12 +4,18 @@
 # the project's own files, with a dictionary of the words the formats and worlds/README.md use.
 #   scripts/fuzz.sh [SECONDS] [TARGET...]      targets: world_yaml study planner_set
 #                                              trajectory_csv urdf mesh (default: all)
-#   scripts/fuzz.sh --runs N [TARGET...]       each target for N executions instead (a long run:
-#                                              the issue asks for 1000000), with no time limit
+#   scripts/fuzz.sh --runs N [TARGET...]       each target for N executions instead, with no
+#                                              time limit (the long run: N = 1000000)
 # Prints each target's executions and coverage; exit 1 when a target found anything (a crash,
 # an escaped exception, a sanitizer report, a leak, a hang over 60 s, more than 2 GB of memory),
 # with the input that did it in build-fuzz/findings/TARGET/. Corpora grow in build-fuzz/corpus/
 # from run to run. Needs Debian's clang and libfuzzer-14-dev (scripts/setup.sh).
+# Speed: every execution writes its input to a file and reads it with the reader the CLI uses.
+# The study target keeps one model::LoadCache across inputs (the URDF and meshes parsed once, as
+# loadStudy does within one study), so its time goes to the study and world readers. The mesh
+# target is bound by assimp 5.2's OBJ importer, which allocates and fills a 16 MiB buffer for
+# every file: under ASan each is a fresh mmap, tens of ms of page faults; STL inputs skip it.
+# DEVELOPERS.md ("Fuzzing") has each target's rate.
 set -eu
 cd "$(dirname "$0")/.."
 root=$(pwd)

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "core/yaml.hpp"
+#include "model/load_cache.hpp"
 
 namespace panelsim::study {
 
@@ -106,7 +107,7 @@ std::vector<std::string> probeValues(const Factor& f) {
 
 }  // namespace
 
-StudySpec loadStudy(const std::filesystem::path& file, const std::filesystem::path& dataDir) {
+StudySpec loadStudy(const std::filesystem::path& file, const std::filesystem::path& dataDir, model::LoadCache* files) {
   core::YamlMap root = core::YamlMap::loadFile(file);
   StudySpec s;
   s.file = file;
@@ -137,6 +138,8 @@ StudySpec loadStudy(const std::filesystem::path& file, const std::filesystem::pa
   // Every factor must name a world parameter and every value it can take must pass the world's
   // own checks: try each on the base world now, with the other factors at their first values
   // (factors may depend on each other: a current's mean speed within the range another sets).
+  model::LoadCache own;
+  model::LoadCache& cache = files ? *files : own;
   std::vector<model::Override> baseline;
   for (const Factor& f : s.factors) baseline.emplace_back(f.keyPath, probeValues(f).front());
   for (std::size_t k = 0; k < s.factors.size(); ++k) {
@@ -145,7 +148,7 @@ StudySpec loadStudy(const std::filesystem::path& file, const std::filesystem::pa
       std::vector<model::Override> overrides = baseline;
       overrides[k].second = value;
       try {
-        model::loadWorld(s.world, dataDir, overrides);  // the URDF too: a deviation may name a joint
+        model::loadWorld(s.world, dataDir, overrides, &cache);  // the URDF too: a deviation may name a joint
       } catch (const core::InputError& e) {
         // The world's key and reason, without its location (an override has no line of its own).
         const std::string why = e.keyPath().empty() ? e.reason() : e.keyPath() + ": " + e.reason();
@@ -154,7 +157,7 @@ StudySpec loadStudy(const std::filesystem::path& file, const std::filesystem::pa
     }
   }
   // A world for another arm may leave the task postures out; a study of its tasks needs them.
-  const auto world = model::loadWorld(s.world, dataDir, baseline);
+  const auto world = model::loadWorld(s.world, dataDir, baseline, &cache);
   for (const model::Task task : s.tasks) world->robot->initialArmPosture(task);  // throws naming the key
   return s;
 }

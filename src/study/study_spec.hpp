@@ -46,7 +46,9 @@ struct StudySpec {
 
 // Reads and validates a study file: every factor's key path and values are tried on the base
 // world, so a typo or an impossible value is a located error here, not a study of failures.
-StudySpec loadStudy(const std::filesystem::path& file, const std::filesystem::path& dataDir);
+// Those tries (two per factor) parse the world's URDF and meshes once, through `files` when given
+// (model/load_cache.hpp: the caller keeps them for its later loads) or a cache of this call's own.
+StudySpec loadStudy(const std::filesystem::path& file, const std::filesystem::path& dataDir, model::LoadCache* files = nullptr);
 
 const char* distributionName(Distribution d);
 
