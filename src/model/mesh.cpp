@@ -6,6 +6,7 @@
 #include <assimp/DefaultIOSystem.h>
 #include <assimp/Importer.hpp>
 #include <cctype>
+#include <fstream>
 #include <functional>
 
 #include "core/error.hpp"
@@ -56,6 +57,53 @@ class SizeLimitedIOSystem : public Assimp::DefaultIOSystem {
   }
   std::string refused;  // the first file refused, as a located message
 };
+std::string tooManyTriangles(std::size_t n, const char* what) {
+  return "has " + std::to_string(n) + " " + what + ", more than the " + std::to_string(kMaxMeshTriangles) + " a mesh may have";
+}
+
+// Counts an OBJ's primitives as assimp will build them (a face of k vertices is k - 2 triangles, a
+// line of k is k - 1 segments, a point list k points) and refuses the file past the limits. A line
+// ending in a backslash goes on on the next one, as for assimp. Every word after the keyword
+// counts (a comment after a face too): the count may only exceed what assimp builds.
+void checkObjPrimitives(const std::filesystem::path& file) {
+  const std::string name = file.string();
+  std::ifstream in(file, std::ios::binary);
+  std::size_t triangles = 0, others = 0;
+  int lineNumber = 0;
+  std::string line, more;
+  while (std::getline(in, line)) {
+    const int first = ++lineNumber;
+    while (!line.empty() && line.back() == '\\' && std::getline(in, more)) {
+      line.back() = ' ';
+      line += more;
+      ++lineNumber;
+    }
+    std::string kind;
+    std::size_t k = 0;  // the words after the keyword
+    for (std::size_t i = 0; i < line.size();) {
+      while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i]))) ++i;
+      const std::size_t start = i;
+      while (i < line.size() && !std::isspace(static_cast<unsigned char>(line[i]))) ++i;
+      if (i == start) break;
+      if (kind.empty()) kind = line.substr(start, i - start);
+      else ++k;
+    }
+    // assimp takes a line for a face, a line or points by its first letter alone.
+    const char type = kind.empty() ? ' ' : kind[0];
+    if (type != 'f' && type != 'l' && type != 'p') continue;
+    if (type == 'f' && k > kMaxFaceVertices) {
+      throw core::InputError({name, first}, "", "a face of " + std::to_string(k) + " vertices, more than the " + std::to_string(kMaxFaceVertices) +
+                                                    " a face may have");
+    }
+    if (type == 'f') triangles += k >= 3 ? k - 2 : 0;
+    else others += type == 'l' ? (k >= 1 ? k - 1 : 0) : k;
+    if (triangles > kMaxMeshTriangles) throw core::InputError({name, 0}, "", tooManyTriangles(triangles, "triangles"));
+    if (triangles + others > kMaxMeshTriangles) {
+      throw core::InputError({name, 0}, "", tooManyTriangles(triangles + others, "triangles, line segments and points"));
+    }
+  }
+}
+
 }  // namespace
 
 TriangleMesh loadMesh(const MeshRef& ref) {
@@ -68,6 +116,7 @@ TriangleMesh loadMesh(const MeshRef& ref) {
   if (extension != ".obj" && extension != ".stl") {
     throw core::InputError({name, 0}, "", "unsupported mesh format '" + extension + "' (panelsim reads OBJ and STL)");
   }
+  if (extension == ".obj") checkObjPrimitives(ref.file);
   Assimp::Importer importer;
   auto* io = new SizeLimitedIOSystem;
   importer.SetIOHandler(io);  // the importer owns it
@@ -80,8 +129,7 @@ TriangleMesh loadMesh(const MeshRef& ref) {
   std::size_t triangles = 0;
   for (unsigned i = 0; i < scene->mNumMeshes; ++i) triangles += scene->mMeshes[i]->mNumFaces;
   if (triangles > kMaxMeshTriangles) {
-    throw core::InputError({name, 0}, "", "has " + std::to_string(triangles) + " triangles, more than the " + std::to_string(kMaxMeshTriangles) +
-                                              " a mesh may have");
+    throw core::InputError({name, 0}, "", tooManyTriangles(triangles, "triangles"));
   }
 
   TriangleMesh mesh;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 
 #include "core/error.hpp"
@@ -82,4 +83,45 @@ TEST(Mesh, MoreTrianglesThanTheLimitIsAnError) {
   }
   EXPECT_EQ(message(file), file.string() + ": has 1000001 triangles, more than the 1000000 a mesh may have");
   std::filesystem::remove(file);
+}
+
+// assimp builds every face, line and point of an OBJ before the triangle count above: an OBJ is
+// counted before assimp reads it, so a file within the size limit cannot take it gigabytes (64 MiB
+// of "f 1 2 3" took 2.5 GB and 86 s) or minutes (a face of 2 million vertices, a 4 MB file).
+TEST(Mesh, AnObjsFacesAreCountedBeforeAssimpBuildsThem) {
+  const auto dir = std::filesystem::temp_directory_path() / "panelsim_mesh_counted";
+  std::filesystem::create_directories(dir);
+  const auto write = [&](const std::string& name, const std::string& body) {
+    std::ofstream(dir / name) << "v 0 0 0\nv 1 0 0\nv 0 1 0\n" << body;
+    return dir / name;
+  };
+  std::string big = "f 1 2";
+  for (std::size_t i = 0; i < 2000000; ++i) big += " 3";
+  const auto polygon = write("polygon.obj", "f 1 2 3\n" + big + "\n");
+  EXPECT_EQ(message(polygon), polygon.string() + ":5: a face of 2000002 vertices, more than the 1000 a face may have");
+  // Continued on the next lines with backslashes, it is one face, located at its first line.
+  std::string continued = "f 1 2";
+  for (std::size_t i = 0; i < 999; ++i) continued += " 3";
+  const auto split = write("split.obj", continued + " \\\n 3 \\\n 3\n");
+  EXPECT_EQ(message(split), split.string() + ":4: a face of 1001 vertices, more than the 1000 a face may have");
+  // Points and line segments count with the triangles: assimp builds them too.
+  std::string points = "f 1 2 3\n";
+  for (std::size_t line = 0; line < 1000; ++line) {
+    points += "p";
+    for (std::size_t i = 0; i < 1000; ++i) points += " 1";
+    points += "\n";
+  }
+  const auto many = write("points.obj", points);
+  EXPECT_EQ(message(many), many.string() + ": has 1000001 triangles, line segments and points, more than the 1000000 a mesh may have");
+  // A face at the limit loads: a disc of 1000 vertices, 998 triangles.
+  std::ofstream disc(dir / "disc.obj");
+  std::string face = "f";
+  for (int i = 0; i < 1000; ++i) {
+    disc << "v " << std::cos(2 * M_PI * i / 1000) << " " << std::sin(2 * M_PI * i / 1000) << " 0\n";
+    face += " " + std::to_string(i + 1);
+  }
+  disc << face << "\n";
+  disc.close();
+  EXPECT_EQ(model::loadMesh({dir / "disc.obj"}).triangles.size(), 998u);
+  std::filesystem::remove_all(dir);
 }
