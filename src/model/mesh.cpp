@@ -57,14 +57,21 @@ class SizeLimitedIOSystem : public Assimp::DefaultIOSystem {
   }
   std::string refused;  // the first file refused, as a located message
 };
+
+// assimp triangulates a polygon in time that grows with the square of its vertices (an OBJ face
+// of 2 million vertices, a 4 MB file, ran for minutes); collision meshes are triangles and quads.
+constexpr std::size_t kMaxFaceVertices = 1000;
+
 std::string tooManyTriangles(std::size_t n, const char* what) {
   return "has " + std::to_string(n) + " " + what + ", more than the " + std::to_string(kMaxMeshTriangles) + " a mesh may have";
 }
 
-// Counts an OBJ's primitives as assimp will build them (a face of k vertices is k - 2 triangles, a
-// line of k is k - 1 segments, a point list k points) and refuses the file past the limits. A line
-// ending in a backslash goes on on the next one, as for assimp. Every word after the keyword
-// counts (a comment after a face too): the count may only exceed what assimp builds.
+// assimp builds every face, line and point of an OBJ before it returns (64 MiB of "f 1 2 3" took
+// it 2.5 GB and 86 s), so the triangle count of loadMesh would come too late for them: an OBJ is
+// counted first, as assimp will build it (a face of k vertices is k - 2 triangles, a line of k is
+// k - 1 segments, a point list k points), and refused past the limits. A line ending in a
+// backslash goes on on the next one, as for assimp. Every word after the keyword counts (a
+// comment after a face too): the count may only exceed what assimp builds.
 void checkObjPrimitives(const std::filesystem::path& file) {
   const std::string name = file.string();
   std::ifstream in(file, std::ios::binary);

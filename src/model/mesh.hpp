@@ -35,15 +35,9 @@ struct MeshRef {
 // A mesh for collisions needs far fewer; the limit keeps a hostile file from filling memory in
 // the physics and planning layers that copy it.
 constexpr std::size_t kMaxMeshTriangles = 1000000;
-// assimp triangulates a polygon in time that grows with the square of its vertices (an OBJ face
-// of 2 million vertices, a 4 MB file, ran for minutes); collision meshes are triangles and quads.
-constexpr std::size_t kMaxFaceVertices = 1000;
 
 // Loads every mesh in the file (assimp; OBJ or STL, at most core::kMaxMeshBytes per file it
 // opens, at most kMaxMeshTriangles, finite vertices) into one, in metres and in the body frame.
-// An OBJ's faces, lines and points are counted before assimp reads it (a face of more than
-// kMaxFaceVertices, or more than kMaxMeshTriangles in all, is refused there): assimp builds all
-// of them before it returns, and 64 MiB of "f 1 2 3" took it 2.5 GB and 86 s.
 // Throws core::InputError naming the file and the reason when it cannot.
 TriangleMesh loadMesh(const MeshRef& ref);
 
