@@ -101,7 +101,7 @@ TEST(Mesh, AnObjsFacesAreCountedBeforeAssimpBuildsThem) {
   EXPECT_EQ(message(polygon), polygon.string() + ":5: a face of 2000002 vertices, more than the 1000 a face may have");
   // Continued on the next lines with backslashes, it is one face, located at its first line.
   std::string continued = "f 1 2";
-  for (std::size_t i = 0; i < 999; ++i) continued += " 3";
+  for (std::size_t i = 0; i < 997; ++i) continued += " 3";
   const auto split = write("split.obj", continued + " \\\n 3 \\\n 3\n");
   EXPECT_EQ(message(split), split.string() + ":4: a face of 1001 vertices, more than the 1000 a face may have");
   // Points and line segments count with the triangles: assimp builds them too.
