@@ -78,7 +78,8 @@ def main(folder):
     if c["width"] is None:
         title = "%d trials; the interval is open" % edge["trials"]
     else:
-        title = "%d trials; a %d-level grid needs %s for this width" % (edge["trials"], g["levels"], same if same else "more than %d" % g["max_trials_tried"])
+        title = "%d trials; a %d-level grid needs %s for this design's median width" % (edge["trials"], g["levels"],
+                                                                                     same if same else "more than %d" % g["max_trials_tried"])
     steps.set_title(title, fontsize=9)
     steps.set_ylim(lo - 0.1 * (hi - lo), hi + 0.1 * (hi - lo))
     steps.grid(alpha=0.3)

@@ -16,6 +16,7 @@ void addEdgeCommand(CLI::App& app) {
   auto threads = std::make_shared<int>(0);
   auto resume = std::make_shared<bool>(false);
   auto seed = std::make_shared<std::uint64_t>(0);
+  auto width = std::make_shared<double>(0.0);
   auto* cmd = app.add_subcommand(
       "edge",
       "Find the value of one study factor at which a task's success crosses a level (--success), with a 95%\n"
@@ -27,7 +28,10 @@ void addEdgeCommand(CLI::App& app) {
   cmd->add_option("--factor", request->factor, "The study factor searched (its key path)")->required();
   cmd->add_option("--success", request->level, "The success level whose crossing is sought, in (0, 1)")->required();
   cmd->add_option("--task", request->task, "Whose success: valve, hotstab or both (default: the study's tasks)");
-  cmd->add_option("--trials", request->trials, "Trials in all (default 36)");
+  cmd->add_option("--trials", request->trials, "Trials in all (default 36); with --width, the most");
+  auto* widthOption = cmd->add_option("--width", *width,
+                                      "Stop after the first batch whose 95% interval is at most this wide (in the factor's unit; degrees for an "
+                                      "angle searched in degrees): how many trials reach a width");
   cmd->add_option("--batch", request->batch, "Trials per batch (default 6)");
   cmd->add_option("--range", request->range, "lo:hi to search (default: the factor's range in the study; angles as 10deg)");
   auto* seedOption = addSeedOption(cmd, *seed, "Study seed instead of the study file's (a repetition)");
@@ -37,6 +41,7 @@ void addEdgeCommand(CLI::App& app) {
   cmd->add_flag("--resume", *resume, "Go on with an interrupted edge run in OUT");
   cmd->callback([=] {
     if (seedOption->count()) request->seed = *seed;
+    if (widthOption->count()) request->width = *width;
     const study::StudySpec spec = study::loadStudy(*file, dataDir());
     const study::EdgePlan plan = study::planEdge(spec, *request, dataDir());
     study::RunOptions o;
@@ -47,6 +52,9 @@ void addEdgeCommand(CLI::App& app) {
     study::writeEdge(o.out, plan, result);
     study::plotEdge(o.out, dataDir());
     const study::Crossing& c = result.crossing;
+    if (request->width)
+      std::printf("%s: the 95%% interval %s width %g %s %zu trials\n", spec.name.c_str(), result.widthReached ? "reached" : "did not reach", *request->width,
+                  result.widthReached ? "after" : "within", result.trials.size());
     std::printf("%s: %g%% success at %s = %s, 95%% [%s, %s] (%s), %zu trials\n  %s\n  %s\n", spec.name.c_str(), 100 * request->level,
                 request->factor.c_str(), study::formatFactorValue(plan, c.estimate).c_str(),
                 c.lowOpen ? "open" : study::formatFactorValue(plan, c.low).c_str(), c.highOpen ? "open" : study::formatFactorValue(plan, c.high).c_str(),

@@ -80,10 +80,10 @@ double crossingCurve(double level, double estimate, double slope, double x) {
   return 1.0 / (1.0 + std::exp(-eta));
 }
 
-double profileLogLikelihood(const std::vector<TrialGroup>& trials, double level, Direction direction, double x, double windowLow,
-                            double windowHigh) {
+ProfilePoint profileAt(const std::vector<TrialGroup>& trials, double level, Direction direction, double x, double windowLow, double windowHigh) {
   const Scaled s(trials, level, direction, windowLow, windowHigh);
-  return s.profile((x - s.centre) / s.half).first;
+  const auto [l, t] = s.profile((x - s.centre) / s.half);
+  return {l, s.sign * t / s.half, t >= kSlopeLimit};
 }
 
 Crossing fitCrossing(const std::vector<TrialGroup>& trials, double level, Direction direction, double windowLow, double windowHigh) {

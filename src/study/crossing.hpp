@@ -36,10 +36,15 @@ struct Crossing {
 // is capped so that the curve rises over a millionth of the window.
 Crossing fitCrossing(const std::vector<TrialGroup>& trials, double level, Direction direction, double windowLow, double windowHigh);
 
-// The log-likelihood of the best curve through (x, level): 2 (Crossing::logLikelihood − this) is
-// the profile deviance at x, which the sequential design weighs candidate places by.
-double profileLogLikelihood(const std::vector<TrialGroup>& trials, double level, Direction direction, double x, double windowLow,
-                            double windowHigh);
+// The best curve through (x, level): its log-likelihood (2 (Crossing::logLikelihood − this) is the
+// profile deviance at x, by which the sequential design weighs the places the crossing may be)
+// and its slope per unit of x (signed; ±the step's limit when the trials leave it unbounded).
+struct ProfilePoint {
+  double logLikelihood = 0.0;
+  double slope = 0.0;
+  bool step = false;
+};
+ProfilePoint profileAt(const std::vector<TrialGroup>& trials, double level, Direction direction, double x, double windowLow, double windowHigh);
 
 // Success probability of the curve through (x*, level) with slope b at x.
 double crossingCurve(double level, double estimate, double slope, double x);

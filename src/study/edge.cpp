@@ -49,13 +49,15 @@ std::pair<double, double> studyRange(const Factor& f, bool& degrees) {
   }
 }
 
+// The rows of OUT/trials.csv by index, read by the one trials.csv reader (a bad row is a located
+// error), the searched factor's column checked against the plan.
 std::map<std::uint64_t, TrialRow> readRows(const EdgePlan& plan, const std::filesystem::path& csv) {
+  TrialTable table = readTrials(csv);
+  const std::vector<std::string>& keys = table.layout.factorKeys;
+  if (plan.factor >= keys.size() || keys[plan.factor] != plan.request.factor)
+    throw core::InputError({csv.string(), 1}, "", "its factor columns are not this study's (no " + plan.request.factor + " where the study has it)");
   std::map<std::uint64_t, TrialRow> rows;
-  const std::vector<std::string> lines = sortedRows(csv);
-  for (std::size_t i = 1; i < lines.size(); ++i) {
-    TrialRow row = parseRow(plan.spec, lines[i]);
-    rows.emplace(row.index, std::move(row));
-  }
+  for (TrialRow& row : table.rows) rows.emplace(row.index, std::move(row));
   return rows;
 }
 
@@ -76,7 +78,9 @@ std::string describe(const EdgePlan& plan) {
                 static_cast<unsigned long long>(plan.spec.seed), r.grid ? "grid" : "sequential");
   std::string tasks;
   for (const model::Task t : plan.spec.tasks) tasks += std::string(" ") + model::taskName(t);
-  return text + tasks;
+  char width[40] = "";
+  if (r.width) std::snprintf(width, sizeof width, " width=%.17g", *r.width);
+  return text + tasks + width;
 }
 
 std::string interval(const EdgePlan& plan, const Crossing& c) {
@@ -117,6 +121,8 @@ EdgePlan planEdge(const StudySpec& study, const EdgeRequest& request, const std:
   }
   if (request.trials < 1) throw core::InputError({}, "--trials", "must be at least 1");
   if (request.batch < 1) throw core::InputError({}, "--batch", "must be at least 1");
+  if (request.width && !(*request.width > 0.0 && std::isfinite(*request.width)))
+    throw core::InputError({}, "--width", "must be a positive number (an interval width in the factor's unit), got " + core::formatNumber(*request.width));
 
   const auto runs = [&](model::Task t) { return std::find(study.tasks.begin(), study.tasks.end(), t) != study.tasks.end(); };
   if (request.task == "valve" || request.task == "hotstab") {
@@ -143,13 +149,14 @@ EdgePlan planEdge(const StudySpec& study, const EdgeRequest& request, const std:
     std::tie(lo, hi) = studyRange(*it, plan.degrees);
   }
   if (!(lo < hi)) throw core::InputError({}, "--range", "the range must have lo < hi, got " + core::formatNumber(lo) + ":" + core::formatNumber(hi));
-  plan.design = EdgeDesign{lo, hi, request.level, request.batch, request.grid, 6};
+  plan.design = EdgeDesign{lo, hi, request.level, request.batch, request.grid, 6, 1};
 
   // The searched factor takes the value the design gives each trial; the others are sampled as
   // the study says. Both ends of the range must be values the world accepts.
   Factor& searched = plan.spec.factors[plan.factor];
   searched.distribution = Distribution::Fixed;
   searched.values = {formatFactorValue(plan, lo)};
+  plan.design.period = static_cast<int>(gridSize(plan.spec));
   for (const double end : {lo, hi}) {
     std::vector<model::Override> overrides = sampleFactors(plan.spec, 0).overrides;
     overrides[plan.factor].second = formatFactorValue(plan, end);
@@ -218,12 +225,15 @@ EdgeResult runEdge(const EdgePlan& plan, const RunOptions& options, const std::f
                    interval(plan, batch.after).c_str());
     }
     result.batches.push_back(batch);
+    result.widthReached = r.width && batch.after.width() <= *r.width;
+    if (result.widthReached) break;
   }
-  result.trials = groupsBefore(plan, rows, total);
+  const std::uint64_t used = result.batches.back().first + static_cast<std::uint64_t>(result.batches.back().trials);
+  result.trials = groupsBefore(plan, rows, used);
   for (const TrialGroup& g : result.trials) result.successes += g.successes;
   result.direction = directionOf(result.trials);
   result.crossing = result.batches.back().after;
-  result.grid = compareWithGrid(plan.design, result.crossing, r.trials, result.crossing.width(), trialSeed(plan.spec.seed, total));
+  result.grid = compareWithGrid(plan.design, result.crossing, static_cast<int>(used), trialSeed(plan.spec.seed, used));
   return result;
 }
 

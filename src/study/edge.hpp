@@ -21,8 +21,9 @@ struct EdgeRequest {
   std::string factor;     // a factor's key path in the study file
   double level = 0.9;     // the success level, in (0, 1)
   std::string task;       // valve, hotstab or both; empty: the study's tasks
-  int trials = 36;
+  int trials = 36;        // in all; with `width`, the most
   int batch = 6;
+  std::optional<double> width;  // stop after the first batch whose 95% interval is at most this wide
   std::string range;      // "lo:hi", empty: the factor's own range in the study
   std::optional<std::uint64_t> seed;  // instead of the study's
   bool grid = false;      // a fixed grid instead of the sequential design (the comparison)
@@ -39,7 +40,8 @@ struct EdgePlan {
 };
 
 // Throws core::InputError, located, for a factor not in the study or not numeric, a level outside
-// (0, 1), a task the study does not run, a bad or impossible range, a batch or trial count < 1.
+// (0, 1), a task the study does not run, a bad or impossible range, a batch or trial count < 1, a
+// width that is not a positive number.
 EdgePlan planEdge(const StudySpec& study, const EdgeRequest& request, const std::filesystem::path& dataDir);
 
 // The factor value of a trial as trials.csv writes it, and back.
@@ -58,12 +60,15 @@ struct EdgeResult {
   int successes = 0;
   Direction direction = Direction::Falling;
   Crossing crossing;
+  bool widthReached = false;  // with request.width: the interval got that narrow within request.trials
   std::vector<EdgeBatch> batches;
   GridComparison grid;
 };
 
 // Runs (or, with options.resume, goes on with) the edge search into options.out, writing
-// trials.csv and study.json as a study does; options.trials and options.shard are not used.
+// trials.csv and study.json as a study does; options.trials and options.shard are not used. With
+// request.width it stops after the batch that reaches it (the rule sees the finished batches
+// alone, so a resumed run stops where the whole one did).
 EdgeResult runEdge(const EdgePlan& plan, const RunOptions& options, const std::filesystem::path& dataDir, const TrialFunction& trial);
 
 }  // namespace panelsim::study

@@ -4,13 +4,20 @@
 // grid it is measured against.
 //
 // Batch 0 is spread evenly over the range (stratified: one trial in each of `batch` equal slices,
-// at a place within it drawn from the trial's own seed). Every later batch is drawn, stratified in
-// the same way, from the crossing's current confidence distribution: density ∝ exp(−D(x) / 2),
-// D the profile deviance of fitCrossing, over its 95% interval within the range. Trials go where
-// the crossing may still be, most where it most likely is; outside the interval the outcome is
-// already known and a trial would narrow nothing. As the interval narrows, so does the batch,
-// tending to the design that is optimal for one quantile of a logistic curve (every trial at the
-// crossing itself; Wu 1985), without ever leaving the slope unmeasured.
+// at a place within it drawn from the trial's own seed), and so is every batch until both outcomes
+// have been seen. After that, each batch is placed for the crossing's variance:
+//  - while the trials do not overlap (every success on one side of every failure) the best curve
+//    is a step, whose information is nil off the gap, so the batch is drawn, stratified, from the
+//    crossing's confidence distribution (density ∝ exp(−D(x) / 2), D the profile deviance of
+//    fitCrossing, over its 95% interval within the range): the gap is filled, as a bisection would;
+//  - once they overlap, each trial of the batch in turn goes to the point of the range (one of 201)
+//    that most lowers the crossing's delta-method variance, Var x* = (M⁻¹)₀₀ / b² with M the
+//    expected Fisher information of the trials so far in (1, x − x*), averaged over the curves the
+//    trials still allow: 9 values of x* evenly over its 95% interval, each with the slope b of its
+//    best curve, weighed by exp(−D / 2). That is c-optimality for the crossing averaged over its
+//    confidence distribution (pseudo-Bayesian c-optimality, Chaloner & Larntz 1989); at one curve
+//    alone (the locally optimal design, every trial at x̂*, Wu 1985) a wrong early slope would keep
+//    the batches where they cannot correct it, and on simulated slow curves it did worse.
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -24,7 +31,12 @@ struct EdgeDesign {
   double level = 0.9;            // the success level whose crossing is sought
   int batch = 6;
   bool grid = false;             // instead: a fixed grid of gridLevels values over the range,
-  int gridLevels = 6;            // trial i at level i mod gridLevels (the comparison)
+  int gridLevels = 6;            // trial i at level (i / period) mod gridLevels (the comparison)
+  // The study's grid of `levels` factors, which cycles with the trial index (sampling.hpp): the
+  // grid keeps each of its values for that many trials in a row, so that every value meets every
+  // cell of the study's grid alike (with trial i at level i mod gridLevels, a 3-level gust factor
+  // would meet value 0 only ever at its first level).
+  int period = 1;
   // The window the crossing is searched in: the range and half a range either side.
   double windowLow() const { return low - 0.5 * (high - low); }
   double windowHigh() const { return high + 0.5 * (high - low); }
@@ -37,6 +49,11 @@ Direction directionOf(const std::vector<TrialGroup>& trials);
 // The crossing as the design sees it: fitCrossing over its window in the fitted direction.
 Crossing estimateCrossing(const EdgeDesign& design, const std::vector<TrialGroup>& trials);
 
+// The delta-method variance of the crossing x* estimated from trials at x (one entry a trial) when
+// the truth is the curve through (x*, level) with slope b: (M⁻¹)₀₀ / b², M the expected Fisher
+// information in (1, x − x*). +∞ when M is singular (a slope the trials cannot tell).
+double crossingVariance(const std::vector<double>& x, double level, double estimate, double slope);
+
 // The factor values of the trials first, first + 1, ..., first + jitter.size() − 1, given the
 // trials of the batches before (in any order). jitter[k] ∈ [0, 1) is drawn from trial first + k's
 // own seed.
@@ -48,15 +65,18 @@ std::vector<double> placeBatch(const EdgeDesign& design, const std::vector<Trial
 // the tests use.
 Crossing simulateEdge(const EdgeDesign& design, int trials, const std::function<double(double)>& truth, std::uint64_t seed);
 
-// How the run compares with a grid of design.gridLevels values over the same range, judged at the
-// fitted curve by simulation (200 runs per size, the median width; the same fit and interval):
+// How the run compares with a grid of design.gridLevels values over the same range: both designs
+// simulated at the fitted curve (the curve the run's trials give) with the same fit and interval,
+// median widths over many runs, so that one design's luck in the one run made does not decide it:
 struct GridComparison {
   int levels = 6;
-  double widthAtSameTrials = 0.0;  // the grid's median interval width with as many trials
-  int trialsForSameWidth = -1;     // the fewest (a multiple of levels) whose median width is at most
-                                   // the run's; −1 when not within maxTrials
+  int runs = 0;                      // simulated runs per design and size
+  double designWidthAtSameTrials = 0.0;  // this design's median width with as many trials
+  double widthAtSameTrials = 0.0;    // the grid's, with as many trials
+  int trialsForSameWidth = -1;       // the fewest grid trials (a multiple of levels) whose median width
+                                     // is at most this design's median; −1 when not within maxTrials
   int maxTrials = 0;
 };
-GridComparison compareWithGrid(const EdgeDesign& design, const Crossing& fitted, int trials, double width, std::uint64_t seed);
+GridComparison compareWithGrid(const EdgeDesign& design, const Crossing& fitted, int trials, std::uint64_t seed);
 
 }  // namespace panelsim::study

@@ -24,8 +24,9 @@ json crossingJson(const Crossing& c) {
 }
 
 const char* kGridMethod =
-    "the grid's median 95% interval width over 200 simulated runs at the fitted curve, with the same fit and interval; a grid of "
-    "equally spaced values over the range, trial i at value i mod levels";
+    "this design and a grid of equally spaced values over the same range (trial i at value i mod levels) each simulated 200 times per size "
+    "at the fitted curve, with the same fit and interval, and their median 95% interval widths compared; 'same width' is the fewest grid "
+    "trials (a multiple of the levels) whose median width is at most this design's median with the trials this run used";
 
 }  // namespace
 
@@ -53,6 +54,8 @@ void writeEdge(const std::filesystem::path& dir, const EdgePlan& plan, const Edg
          {"range", {plan.design.low, plan.design.high}},
          {"design", r.grid ? "grid" : "sequential"},
          {"batch", r.batch},
+         {"width_goal", r.width ? json(*r.width) : json(nullptr)},
+         {"width_reached", result.widthReached},
          {"seed", plan.spec.seed},
          {"trials", result.trials.size()},
          {"successes", result.successes},
@@ -61,6 +64,8 @@ void writeEdge(const std::filesystem::path& dir, const EdgePlan& plan, const Edg
          {"where", whereOf(plan, result)},
          {"grid_comparison",
           {{"levels", result.grid.levels},
+           {"runs", result.grid.runs},
+           {"design_width_at_same_trials", bound(result.grid.designWidthAtSameTrials, false)},
            {"width_at_same_trials", bound(result.grid.widthAtSameTrials, false)},
            {"trials_for_same_width", result.grid.trialsForSameWidth > 0 ? json(result.grid.trialsForSameWidth) : json(nullptr)},
            {"max_trials_tried", result.grid.maxTrials},
@@ -75,7 +80,9 @@ void writeEdge(const std::filesystem::path& dir, const EdgePlan& plan, const Edg
   md << "# Edge: " << r.factor << " at " << 100 * r.level << "% " << tasks << " success\n\n"
      << "Study " << plan.spec.name << " (" << plan.spec.file.string() << "), seed " << plan.spec.seed << "; " << r.factor << " searched over "
      << v(plan.design.low) << " … " << v(plan.design.high) << ", the other factors sampled as the study says; "
-     << (r.grid ? "a fixed grid of 6 values" : "sequential design, batches of " + std::to_string(r.batch)) << ".\n\n";
+     << (r.grid ? "a fixed grid of " + std::to_string(plan.design.gridLevels) + " values"
+                : "sequential design (each batch where it most lowers the crossing's variance), batches of " + std::to_string(r.batch))
+     << ".\n\n";
   md << "| | |\n|---|---|\n";
   md << "| success falls below " << 100 * r.level << "% at | **" << v(c.estimate) << "**, 95% [" << (c.lowOpen ? "open" : v(c.low)) << ", "
      << (c.highOpen ? "open" : v(c.high)) << "] |\n";
@@ -83,15 +90,22 @@ void writeEdge(const std::filesystem::path& dir, const EdgePlan& plan, const Edg
      << " |\n";
   if (c.step) md << "| fit | a step: no failure below any success, the crossing lies in the gap between them |\n";
   md << "| trials | " << result.trials.size() << " (" << result.successes << " succeeded) |\n";
-  char b[64];
-  std::snprintf(b, sizeof b, "%.4g", c.width());
-  md << "| interval width | " << (std::isfinite(c.width()) ? b : "open") << " |\n";
-  std::snprintf(b, sizeof b, "%.4g", result.grid.widthAtSameTrials);
-  md << "| a " << result.grid.levels << "-level grid, same trials | width " << (std::isfinite(result.grid.widthAtSameTrials) ? b : "open") << " |\n";
-  md << "| a " << result.grid.levels << "-level grid, same width | "
-     << (!std::isfinite(c.width())                ? std::string("nothing to compare: the interval is open")
-         : result.grid.trialsForSameWidth > 0 ? std::to_string(result.grid.trialsForSameWidth) + " trials"
-                                              : "not within " + std::to_string(result.grid.maxTrials) + " trials")
+  const auto width = [](double w) {
+    char b[64];
+    std::snprintf(b, sizeof b, "%.4g", w);
+    return std::isfinite(w) ? std::string(b) : std::string("open");
+  };
+  md << "| interval width | " << width(c.width()) << " |\n";
+  if (r.width)
+    md << "| stopping rule | at a width of " << width(*r.width) << ": " << (result.widthReached ? "reached after " : "not reached within ")
+       << result.trials.size() << " trials |\n";
+  const GridComparison& g = result.grid;
+  md << "| this design, same trials, simulated | median width " << width(g.designWidthAtSameTrials) << " |\n";
+  md << "| a " << g.levels << "-level grid, same trials, simulated | median width " << width(g.widthAtSameTrials) << " |\n";
+  md << "| a " << g.levels << "-level grid, same width | "
+     << (!std::isfinite(g.designWidthAtSameTrials) ? std::string("nothing to compare: this design's median interval is open")
+         : g.trialsForSameWidth > 0                 ? std::to_string(g.trialsForSameWidth) + " trials"
+                                                    : "not within " + std::to_string(g.maxTrials) + " trials")
      << " |\n\nGrid figures: " << kGridMethod << ". The interval: profile likelihood of a logistic curve through the crossing.\n\n";
   md << "## Batches\n\n| trials | placed | estimate after | 95% after |\n|---|---|---|---|\n";
   for (const EdgeBatch& e : result.batches)

@@ -38,6 +38,12 @@ TEST(Edge, BadInputIsALocatedErrorWithStatusTwo) {
   r = runPanelsim("edge " + kReach + " --factor controller.relocate_socket --success 0.9 --out " + out);
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("study.yaml:13: factors.controller.relocate_socket: 'true' is not a number"), std::string::npos) << r.output;
+  r = runPanelsim("edge " + kReach + " --factor panel.pose.xyz.0 --success 0.9 --width 0 --out " + out);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("--width: must be a positive number (an interval width in the factor's unit), got 0"), std::string::npos) << r.output;
+  r = runPanelsim("edge " + kReach + " --factor panel.pose.xyz.0 --success 0.9 --width narrow --out " + out);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("--width = narrow"), std::string::npos) << r.output;
   EXPECT_FALSE(std::filesystem::exists(std::filesystem::path(out) / "trials.csv")) << "no trial ran";
 }
 

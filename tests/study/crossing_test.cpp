@@ -28,9 +28,9 @@ TEST(Crossing, FindsTheLevelOfAKnownCurve) {
   EXPECT_LT(c.width(), 0.08);
   EXPECT_NEAR(study::crossingCurve(0.9, c.estimate, c.slope, c.estimate), 0.9, 1e-12);
   // The profile is highest at the estimate, and 3.84 lower at the bounds.
-  const double top = study::profileLogLikelihood(trials, 0.9, study::Direction::Falling, c.estimate, -0.5, 1.5);
+  const double top = study::profileAt(trials, 0.9, study::Direction::Falling, c.estimate, -0.5, 1.5).logLikelihood;
   EXPECT_NEAR(top, c.logLikelihood, 1e-9);
-  EXPECT_NEAR(2 * (top - study::profileLogLikelihood(trials, 0.9, study::Direction::Falling, c.high, -0.5, 1.5)), 3.841458820694124, 1e-6);
+  EXPECT_NEAR(2 * (top - study::profileAt(trials, 0.9, study::Direction::Falling, c.high, -0.5, 1.5).logLikelihood), 3.841458820694124, 1e-6);
 }
 
 TEST(Crossing, TrialsThatDoNotOverlapGiveAStepInTheGap) {

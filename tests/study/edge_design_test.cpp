@@ -2,8 +2,9 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
+
+#include "core/random.hpp"
 
 using namespace panelsim;
 
@@ -33,10 +34,48 @@ TEST(EdgeDesign, TheFirstBatchIsSpreadOverTheRangeAndLaterOnesFollowTheInterval)
   EXPECT_EQ(next, study::placeBatch(d, seen, 6, jitter)) << "a function of what it is given alone";
 }
 
+// On a slow, noisy decline (success 97% at the range's low end, 8% at its high end, crossing 90%
+// at 0.2: the shape of the shipped currents edges) the design's trials lower the crossing's
+// variance below a 6-level grid's with as many: judged at the true curve, over seeded runs.
+TEST(EdgeDesign, ItsTrialsLowerTheCrossingsVarianceBelowAGrids) {
+  const double estimate = 0.2, slope = -5.87;
+  const auto truth = [&](double x) { return study::crossingCurve(0.9, estimate, slope, x); };
+  std::vector<double> grid;
+  for (int i = 0; i < 36; ++i) grid.push_back((i % 6) / 5.0);
+  const double gridVariance = study::crossingVariance(grid, 0.9, estimate, slope);
+  const study::EdgeDesign d{0.0, 1.0, 0.9, 6};
+  int lower = 0;
+  const int runs = 20;
+  for (int seed = 1; seed <= runs; ++seed) {
+    // The design's places, replayed as simulateEdge draws them.
+    core::RandomStream rng(static_cast<std::uint64_t>(seed), "edge simulation");
+    std::vector<study::TrialGroup> done;
+    std::vector<double> placed;
+    for (int first = 0; first < 36; first += 6) {
+      std::vector<double> jitter(6);
+      for (double& j : jitter) j = rng.uniform();
+      for (const double x : study::placeBatch(d, done, static_cast<std::uint64_t>(first), jitter)) {
+        done.push_back({x, 1, rng.uniform() < truth(x) ? 1 : 0});
+        placed.push_back(x);
+      }
+    }
+    lower += study::crossingVariance(placed, 0.9, estimate, slope) < gridVariance;
+  }
+  EXPECT_GE(lower, 16) << "of " << runs;
+  EXPECT_EQ(study::crossingVariance(std::vector<double>(36, estimate), 0.9, estimate, slope), INFINITY) << "one value tells no slope";
+  // And the widths that decide: the design's median with 36 trials against the grid's.
+  const study::GridComparison g = study::compareWithGrid(d, study::Crossing{estimate, 0, 0, false, false, slope}, 36, 5);
+  EXPECT_LT(g.designWidthAtSameTrials, 0.85 * g.widthAtSameTrials);
+  EXPECT_GT(g.trialsForSameWidth, 36);
+}
+
 TEST(EdgeDesign, TheGridCyclesItsLevels) {
   study::EdgeDesign d{0.0, 1.0, 0.9, 6, true, 6};
   const std::vector<double> x = study::placeBatch(d, {}, 4, std::vector<double>(4, 0.3));
   EXPECT_EQ(x, (std::vector<double>{0.8, 1.0, 0.0, 0.2}));
+  // Beside a study's 3-level factor each value is kept for 3 trials, to meet all 3 levels.
+  d.period = 3;
+  EXPECT_EQ(study::placeBatch(d, {}, 15, std::vector<double>(6, 0.3)), (std::vector<double>{1.0, 1.0, 1.0, 0.0, 0.0, 0.0}));
 }
 
 // Coverage of the 95% interval over seeded simulated runs of 36 trials: a smooth curve and a

@@ -88,9 +88,43 @@ TEST(Edge, BadRequestsAreLocatedErrors) {
   r.range = "-1:1";
   EXPECT_NE(errorOf(spec, r).find("--range: with panel.valve.breakaway_torque = -1: panel.valve.breakaway_torque"), std::string::npos) << errorOf(spec, r);
   r = request(8);
+  r.width = -0.1;
+  EXPECT_EQ(errorOf(spec, r), "--width: must be a positive number (an interval width in the factor's unit), got -0.1");
+  r.width = 0.0;
+  EXPECT_NE(errorOf(spec, r).find("--width: must be a positive number"), std::string::npos);
+  r = request(8);
   r.factor = "physics.gravity";
   r.range = "5:12";
   EXPECT_EQ(errorOf(spec, r), "");
+  EXPECT_EQ(study::planEdge(spec, request(8), test::sourceDir()).design.period, 2) << "vision.mode's two levels cycle beside the grid";
+}
+
+// --width stops after the first batch whose interval is that narrow, and a resumed run where the
+// whole one did.
+TEST(Edge, AWidthStopsTheRunWhereItIsReached) {
+  const study::StudySpec spec = edgeStudy("edge_width");
+  study::EdgeRequest r = request(40);
+  r.width = 0.05;
+  const study::EdgePlan plan = study::planEdge(spec, r, test::sourceDir());
+  const auto base = spec.file.parent_path();
+  const study::EdgeResult whole = study::runEdge(plan, options(base / "whole", 2), test::sourceDir(), sharpTrial);
+  ASSERT_TRUE(whole.widthReached);
+  EXPECT_LT(whole.trials.size(), 40u);
+  EXPECT_EQ(study::sortedRows(base / "whole" / "trials.csv").size(), whole.trials.size() + 1) << "no trial past the stop";
+  EXPECT_LE(whole.crossing.width(), 0.05);
+  for (std::size_t b = 0; b + 1 < whole.batches.size(); ++b) EXPECT_GT(whole.batches[b].after.width(), 0.05) << "batch " << b;
+  EXPECT_LE(whole.crossing.low, 0.8);
+  EXPECT_GE(whole.crossing.high, 0.8);
+
+  study::runEdge(plan, options(base / "cut", 2), test::sourceDir(), sharpTrial);
+  const std::vector<std::string> rows = study::sortedRows(base / "cut" / "trials.csv");
+  {
+    std::ofstream csv(base / "cut" / "trials.csv");
+    for (std::size_t i = 0; i + 3 < rows.size(); ++i) csv << rows[i] << "\n";
+  }
+  const study::EdgeResult resumed = study::runEdge(plan, options(base / "cut", 1, true), test::sourceDir(), sharpTrial);
+  EXPECT_EQ(resumed.trials.size(), whole.trials.size());
+  EXPECT_EQ(withoutWallTime(study::sortedRows(base / "cut" / "trials.csv")), withoutWallTime(study::sortedRows(base / "whole" / "trials.csv")));
 }
 
 TEST(Edge, FindsAKnownThresholdTheSameForAnyThreadCount) {
@@ -105,7 +139,7 @@ TEST(Edge, FindsAKnownThresholdTheSameForAnyThreadCount) {
   EXPECT_TRUE(one.crossing.step);
   EXPECT_LE(one.crossing.low, 0.8);
   EXPECT_GE(one.crossing.high, 0.8);
-  EXPECT_LT(one.crossing.width(), 0.1) << "four batches narrow a 0.7-wide range";
+  EXPECT_LT(one.crossing.width(), 0.7 / 6) << "four batches, half of each later one filling the gap, narrow a 0.7-wide range";
   EXPECT_EQ(one.direction, study::Direction::Falling);
   // Every batch after the first lies within the interval the batches before it left.
   for (std::size_t b = 1; b < one.batches.size(); ++b) {
