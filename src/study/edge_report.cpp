@@ -24,7 +24,7 @@ json crossingJson(const Crossing& c) {
 }
 
 const char* kGridMethod =
-    "this design and a grid of equally spaced values over the same range (trial i at value i mod levels) each simulated 200 times per size "
+    "this design and a grid of equally spaced values over the same range each simulated 200 times per size "
     "at the fitted curve, with the same fit and interval, and their median 95% interval widths compared; 'same width' is the fewest grid "
     "trials (a multiple of the levels) whose median width is at most this design's median with the trials this run used";
 
