@@ -89,6 +89,16 @@ void writeEdge(const std::filesystem::path& dir, const EdgePlan& plan, const Edg
   md << "| where | " << whereOf(plan, result) << (result.direction == Direction::Falling ? "; success falls as it grows" : "; success rises as it grows")
      << " |\n";
   if (c.step) md << "| fit | a step: no failure below any success, the crossing lies in the gap between them |\n";
+  // An interval past the range's end: the factor's value there is where success is near the level
+  // already, and trials within the range cannot tell how far beyond it the crossing lies.
+  for (const bool low : {true, false}) {
+    const bool open = low ? c.lowOpen : c.highOpen;
+    const double bound = low ? c.low : c.high, end = low ? plan.design.low : plan.design.high;
+    if (open || (low ? bound < end : bound > end))
+      md << "| past the range | the interval reaches " << (low ? "below its low end (" : "above its high end (") << (open ? "open" : v(bound))
+         << "): these trials do not tell success at " << v(end) << " from " << 100 * r.level
+         << "%, and trials within the range cannot place a crossing beyond it |\n";
+  }
   md << "| trials | " << result.trials.size() << " (" << result.successes << " succeeded) |\n";
   const auto width = [](double w) {
     char b[64];
