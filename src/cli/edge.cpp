@@ -20,8 +20,8 @@ void addEdgeCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "edge",
       "Find the value of one study factor at which a task's success crosses a level (--success), with a 95%\n"
-      "interval, by a sequential design: batches of trials placed where the crossing may still be, each batch\n"
-      "decided from the finished ones alone, every trial a process of its own seeded from (study seed, trial\n"
+      "interval, by a sequential design: batches of trials placed where they most lower the crossing's variance, each\n"
+      "batch decided from the finished ones alone, every trial a process of its own seeded from (study seed, trial\n"
       "index), the other factors sampled as the study says. The same for any --threads; --resume goes on with\n"
       "an interrupted run. Writes OUT/trials.csv, study.json, edge.json, edge.md and edge.png.");
   cmd->add_option("study", *file, "Study file (YAML)")->required();
