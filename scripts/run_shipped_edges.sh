@@ -9,7 +9,7 @@
 # The currents question is measured against a grid run for real: currents_vkc_*_grid runs the
 # 6-level grid with 12 trials a level, then currents_vkc_* runs the sequential design until its
 # interval is as narrow as the grid's (--width @NAME: that edge's width in its edge.json), with at
-# most as many trials.
+# most as many trials; all of them when the grid's interval is open.
 set -eu
 root=$(cd "$(dirname "$0")/.." && pwd)
 panelsim=${PANELSIM:-$root/build/panelsim}
@@ -40,7 +40,12 @@ for name in "$@"; do
     ref=$(echo "$args" | sed 's/.*@\([a-z_]*\).*/\1/')
     width=$(/usr/bin/python3 -c 'import json, sys; print(repr(json.load(open(sys.argv[1]))["crossing"]["width"]))' "results/edges/$ref/edge.json") ||
       { echo "$0: $name needs results/edges/$ref/edge.json: run $ref first" >&2; exit 2; }
-    args=$(echo "$args" | sed "s/@$ref/$width/") ;;
+    if [ "$width" = None ]; then  # the grid's interval is open: nothing to reach, so all the trials
+      echo "$0: $ref's interval is open: $name runs all its trials" >&2
+      args=$(echo "$args" | sed "s/--width @$ref//")
+    else
+      args=$(echo "$args" | sed "s/@$ref/$width/")
+    fi ;;
   esac
   out=results/edges/$name
   [ "$out" = "$(dirname "$study")" ] || mkdir -p "$out"

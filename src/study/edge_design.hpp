@@ -5,19 +5,23 @@
 //
 // Batch 0 is spread evenly over the range (stratified: one trial in each of `batch` equal slices,
 // at a place within it drawn from the trial's own seed), and so is every batch until both outcomes
-// have been seen. After that, each batch is placed for the crossing's variance:
-//  - while the trials do not overlap (every success on one side of every failure) the best curve
-//    is a step, whose information is nil off the gap, so the batch is drawn, stratified, from the
-//    crossing's confidence distribution (density ∝ exp(−D(x) / 2), D the profile deviance of
-//    fitCrossing, over its 95% interval within the range): the gap is filled, as a bisection would;
-//  - once they overlap, each trial of the batch in turn goes to the point of the range (one of 201)
-//    that most lowers the crossing's delta-method variance, Var x* = (M⁻¹)₀₀ / b² with M the
-//    expected Fisher information of the trials so far in (1, x − x*), averaged over the curves the
-//    trials still allow: 9 values of x* evenly over its 95% interval, each with the slope b of its
-//    best curve, weighed by exp(−D / 2). That is c-optimality for the crossing averaged over its
-//    confidence distribution (pseudo-Bayesian c-optimality, Chaloner & Larntz 1989); at one curve
-//    alone (the locally optimal design, every trial at x̂*, Wu 1985) a wrong early slope would keep
-//    the batches where they cannot correct it, and on simulated slow curves it did worse.
+// have been seen. After that, each trial of a batch in turn goes to the point of the range (one of
+// 201: its ends and places between, shifted by the trial's jitter) that most lowers the crossing's
+// delta-method variance, Var x* = (M⁻¹)₀₀ / b² with M the expected Fisher information of the trials
+// so far in (1, x − x*), averaged over the curves the trials still allow: 9 values of x* evenly
+// over its 95% interval, each with the slope b of its best curve, weighed by exp(−D / 2), D the
+// profile deviance of fitCrossing. That is c-optimality for the crossing averaged over its
+// confidence distribution (pseudo-Bayesian c-optimality, Chaloner & Larntz 1989); at one curve
+// alone (the locally optimal design, Wu 1985) a wrong early slope keeps the batches where they
+// cannot correct it, and on simulated slow curves it did worse.
+// While the trials do not overlap (every success on one side of every failure) the best curve is
+// a step, whose information is nil off the gap: half of each batch then fills the gap, drawn
+// (stratified) from the crossing's confidence density over its 95% interval within the range, as a
+// bisection would, and the other half goes by the variance of the curves of finite slope beside it.
+// (Filling the gap with the whole batch, as the design before did, narrows a steep smooth curve's
+// interval too soon: simulated at 24–36 trials its 95% interval held such a crossing 76–87% of the
+// time; with half the batch 83–92%, still short of 95%, the profile interval's own small-sample
+// limit under near-separation.)
 #include <cstdint>
 #include <functional>
 #include <vector>
