@@ -10,6 +10,7 @@ panel:
   pose:
     xyz: [1.07, 0.05, -0.9]
     rpy: [90deg, 0, -90deg]
+sensors: ideal  # the joint sensors' noise (realistic by default) would move the threshold with the trial's seed
 vision:
   mode: ideal
 controller:
