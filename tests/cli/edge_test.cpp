@@ -21,29 +21,20 @@ nlohmann::json readJson(const std::filesystem::path& file) {
 
 TEST(Edge, BadInputIsALocatedErrorWithStatusTwo) {
   const auto out = scratchDir("edge_bad").string();
-  RunResult r = runPanelsim("edge " + kReach + " --factor panel.valve.mass --success 0.9 --out " + out);
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.output.find("tests/data/reach/study.yaml: --factor: 'panel.valve.mass' is not a factor of this study (its factors: panel.pose.xyz.0"),
-            std::string::npos)
-      << r.output;
-  r = runPanelsim("edge " + kReach + " --factor panel.pose.xyz.0 --success 1.5 --out " + out);
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.output.find("--success: must lie strictly between 0 and 1, got 1.5"), std::string::npos) << r.output;
-  r = runPanelsim("edge " + kReach + " --factor panel.pose.xyz.0 --success 0.9 --task hotstab --out " + out);
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.output.find("--task: the study does not run the hotstab task"), std::string::npos) << r.output;
-  r = runPanelsim("edge " + kReach + " --factor panel.pose.xyz.0 --success 0.9 --range 1.3 --out " + out);
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.output.find("--range: '1.3' is not lo:hi"), std::string::npos) << r.output;
-  r = runPanelsim("edge " + kReach + " --factor controller.relocate_socket --success 0.9 --out " + out);
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.output.find("study.yaml:13: factors.controller.relocate_socket: 'true' is not a number"), std::string::npos) << r.output;
-  r = runPanelsim("edge " + kReach + " --factor panel.pose.xyz.0 --success 0.9 --width 0 --out " + out);
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.output.find("--width: must be a positive number (an interval width in the factor's unit), got 0"), std::string::npos) << r.output;
-  r = runPanelsim("edge " + kReach + " --factor panel.pose.xyz.0 --success 0.9 --width narrow --out " + out);
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.output.find("--width = narrow"), std::string::npos) << r.output;
+  const auto refused = [&](const std::string& options, const std::string& message) {
+    const RunResult r = runPanelsim("edge " + kReach + " " + options + " --out " + out);
+    EXPECT_EQ(r.status, 2) << options;
+    EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
+  };
+  refused("--factor panel.valve.mass --success 0.9",
+          "tests/data/reach/study.yaml: --factor: 'panel.valve.mass' is not a factor of this study (its factors: panel.pose.xyz.0");
+  refused("--factor panel.pose.xyz.0 --success 1.5", "--success: must lie strictly between 0 and 1, got 1.5");
+  refused("--factor panel.pose.xyz.0 --success 0.9 --task hotstab", "--task: the study does not run the hotstab task");
+  refused("--factor panel.pose.xyz.0 --success 0.9 --range 1.3", "--range: '1.3' is not lo:hi");
+  refused("--factor controller.relocate_socket --success 0.9", "study.yaml:13: factors.controller.relocate_socket: 'true' is not a number");
+  refused("--factor panel.pose.xyz.0 --success 0.9 --width 0",
+          "--width: must be a positive number (an interval width in the factor's unit), got 0");
+  refused("--factor panel.pose.xyz.0 --success 0.9 --width narrow", "--width = narrow");
   EXPECT_FALSE(std::filesystem::exists(std::filesystem::path(out) / "trials.csv")) << "no trial ran";
 }
 

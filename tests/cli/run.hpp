@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace panelsim::test {
 
@@ -42,6 +43,19 @@ inline std::string readFile(const std::filesystem::path& path) {
   std::stringstream text;
   text << in.rdbuf();
   return text.str();
+}
+
+// The fields of a CSV line, empty ones included; a comma inside "quotes" (a failure reason in
+// trials.csv) does not split.
+inline std::vector<std::string> csvFields(const std::string& line) {
+  std::vector<std::string> fields(1);
+  bool quoted = false;
+  for (const char ch : line) {
+    if (ch == '"') quoted = !quoted;
+    else if (ch == ',' && !quoted) fields.emplace_back();
+    else fields.back() += ch;
+  }
+  return fields;
 }
 
 inline std::filesystem::path writeFile(const std::filesystem::path& path, const std::string& text) {

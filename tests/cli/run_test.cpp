@@ -31,16 +31,6 @@ std::string expectedHeader() {
   return h + ",target_x_m,target_y_m,target_z_m";
 }
 
-// Fields of a CSV line, empty ones included (the believed object and target are empty until known).
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> fields(1);
-  for (const char ch : line) {
-    if (ch == ',') fields.emplace_back();
-    else fields.back() += ch;
-  }
-  return fields;
-}
-
 nlohmann::json readJson(const std::filesystem::path& file) {
   std::ifstream in(file);
   return nlohmann::json::parse(in);
@@ -115,12 +105,12 @@ TEST(Run, TheValveTaskWritesItsSummaryAndTimeseries) {
   std::string line;
   ASSERT_TRUE(std::getline(csv, line));
   EXPECT_EQ(line, expectedHeader());
-  const std::size_t columns = split(expectedHeader()).size();
+  const std::size_t columns = csvFields(expectedHeader()).size();
   std::vector<std::string> seenPhases;
   double time = -1.0;
   int rows = 0;
   while (std::getline(csv, line)) {
-    const auto f = split(line);
+    const auto f = csvFields(line);
     ASSERT_EQ(f.size(), columns) << "row " << rows << ": " << line;
     const double t = std::stod(f[0]);
     EXPECT_GE(t, time) << "row " << rows;  // in order; a phase that took no time shares its instant
@@ -221,20 +211,12 @@ TEST(Run, ThePapersFlowRunsBothTasksAndLeavesTheValveShortOfOpen) {
   std::istringstream csv(readFile(dir / "timeseries.csv"));
   std::string line;
   std::getline(csv, line);
-  const auto fieldsOf = [](const std::string& l) {
-    std::vector<std::string> f(1);
-    for (const char c : l) {
-      if (c == ',') f.emplace_back();
-      else f.back().push_back(c);
-    }
-    return f;
-  };
-  const std::vector<std::string> header = fieldsOf(line);
+  const std::vector<std::string> header = csvFields(line);
   const auto column = [&](const std::string& name) { return std::find(header.begin(), header.end(), name) - header.begin(); };
   ASSERT_LT(column("insertion_force_n"), static_cast<long>(header.size()));
   double peak = 0.0;
   while (std::getline(csv, line)) {
-    const std::vector<std::string> f = fieldsOf(line);
+    const std::vector<std::string> f = csvFields(line);
     if (f[column("task")] == "hotstab") peak = std::max(peak, std::stod(f[column("insertion_force_n")]));
   }
   EXPECT_GT(peak, 1.0);

@@ -14,17 +14,6 @@ using namespace panelsim::test;
 
 namespace {
 
-std::vector<std::string> csvFields(const std::string& line) {
-  std::vector<std::string> fields(1);
-  bool quoted = false;
-  for (const char ch : line) {
-    if (ch == '"') quoted = !quoted;
-    else if (ch == ',' && !quoted) fields.emplace_back();
-    else fields.back() += ch;
-  }
-  return fields;
-}
-
 // A study of two valve trials, the second on a valve that will not turn (it fails), in a folder
 // of the test's own (CTest runs the cases at once, each in a process of its own).
 std::filesystem::path study(const std::string& name) {
