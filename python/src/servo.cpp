@@ -5,6 +5,7 @@
 
 #include <pybind11/numpy.h>
 
+#include "arrays.hpp"
 #include "core/error.hpp"
 
 namespace py = pybind11;
@@ -22,7 +23,7 @@ class PythonServo : public control::ArmServo {
 
   model::JointVector jointVelocity(const model::JointVector& q, const core::Vec3& target, double wristRoll) const override {
     py::gil_scoped_acquire gil;
-    const py::object out = callable_(py::array_t<double>(q.size(), q.data()), py::array_t<double>(3, target.data()), wristRoll);
+    const py::object out = callable_(vectorArray(q), vectorArray(target), wristRoll);
     // Any sequence of numbers, one per arm joint.
     const auto qdot = py::cast<py::array_t<double, py::array::c_style | py::array::forcecast>>(out);
     if (qdot.ndim() != 1 || qdot.shape(0) != q.size()) {

@@ -14,9 +14,6 @@ namespace py = pybind11;
 namespace panelsim::python {
 namespace {
 
-py::array_t<double> vectorArray(const model::JointVector& v) { return py::array_t<double>(static_cast<py::ssize_t>(v.size()), v.data()); }
-py::array_t<double> vec3Array(const core::Vec3& v) { return py::array_t<double>(3, v.data()); }
-
 py::dict measurementsDict(const model::Measurements& m) {
   py::dict d;
   d["time"] = m.time;
@@ -47,8 +44,8 @@ py::dict truthDict(const model::TrueState& t) {
   d["torque"] = vectorArray(t.torque);
   d["jaw"] = t.jaw;
   d["wMa"] = poseArray(t.wMa);
-  d["base_displacement"] = vec3Array(t.baseDisplacement);
-  d["water_velocity"] = vec3Array(t.currentVelocity);
+  d["base_displacement"] = vectorArray(t.baseDisplacement);
+  d["water_velocity"] = vectorArray(t.currentVelocity);
   d["valve_angle"] = t.valveAngle;
   d["wMh"] = poseArray(t.wMh);
   d["connector_depth"] = t.connectorDepth;

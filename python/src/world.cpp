@@ -39,15 +39,7 @@ void bindWorld(py::module_& m) {
            R"(bMe, the tip's pose in the arm base frame (4x4 numpy array) at joints q (rad, one per arm
 joint), by the robot's model of its arm: the arm as drawn, which is what a servo of your own
 may use (a world's deviations are the truth's, unknown to the robot).)")
-      .def("robot_tip_jacobian", [](const WorldHandle& w, const std::vector<double>& q) {
-             const model::Jacobian J = robotTipJacobian(w, q);
-             py::array_t<double> a({static_cast<py::ssize_t>(6), static_cast<py::ssize_t>(J.cols())});
-             auto m = a.mutable_unchecked<2>();
-             for (int r = 0; r < 6; ++r)
-               for (int c = 0; c < J.cols(); ++c) m(r, c) = J(r, c);
-             return a;
-           },
-           py::arg("q"),
+      .def("robot_tip_jacobian", [](const WorldHandle& w, const std::vector<double>& q) { return matrixArray(robotTipJacobian(w, q)); }, py::arg("q"),
            R"(The geometric Jacobian of the tip in the arm base frame at joints q, by the robot's model of
 its arm (see robot_tip_pose): a 6 x n numpy array, rows 0-2 the tip's linear velocity per joint
 velocity, rows 3-5 its angular velocity.)")
