@@ -1,6 +1,7 @@
 #include "planning/planner.hpp"
 
 #include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/geometric/PathSimplifier.h>
 
 #include <chrono>
@@ -82,10 +83,27 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSpec& planner, cons
     const OmplSession session(options.seed);
     auto setup = makeSetup(problem);
     setup->setPlanner(makePlanner(planner, setup->getSpaceInformation()));
+    // The first solution ends the run three ways, since planners differ in what they look at: an
+    // objective that any path satisfies (the anytime planners' own stop: RRTstar, BITstar, ...),
+    // an intermediate solution reported, or a solution in the problem definition.
+    auto firstFound = std::make_shared<bool>(false);
+    if (options.untilFirstSolution) {
+      auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(setup->getSpaceInformation());
+      objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
+      setup->setOptimizationObjective(objective);
+      setup->getProblemDefinition()->setIntermediateSolutionCallback(
+          [firstFound](const ob::Planner*, const std::vector<const ob::State*>&, const ob::Cost) { *firstFound = true; });
+    }
     setup->setup();
     auto start = std::chrono::steady_clock::now();
     try {
-      setup->solve(ob::timedPlannerTerminationCondition(options.timeLimit));
+      const ob::PlannerTerminationCondition timed = ob::timedPlannerTerminationCondition(options.timeLimit);
+      setup->solve(options.untilFirstSolution
+                       ? ob::plannerOrTerminationCondition(
+                             timed, ob::plannerOrTerminationCondition(
+                                        ob::exactSolnPlannerTerminationCondition(setup->getProblemDefinition()),
+                                        ob::PlannerTerminationCondition([firstFound] { return *firstFound; })))
+                       : timed);
     } catch (const std::exception& e) {
       // OMPL reports a planner that cannot work on the problem by throwing: a result, not a crash.
       r.status = PlanStatus::NotFound;

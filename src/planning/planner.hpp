@@ -8,8 +8,9 @@
 // A call is a function of its inputs and seed: it runs inside an OmplSession (ompl_session.hpp),
 // which seeds OMPL and keeps other threads' planning out until the path is simplified. With a
 // planner that stops at its first solution (RRTConnect, RRT, KPIECE1, BKPIECE1, LBKPIECE1, EST,
-// SBL, STRIDE, LazyPRM: tests/planning/planner_test.cpp) the same seed gives the same path; the
-// anytime planners use their whole time limit and so depend on the clock, and PRM's roadmap thread
+// SBL, STRIDE, LazyPRM: tests/planning/planner_test.cpp), or any planner with
+// PlanOptions::untilFirstSolution, the same seed gives the same path; the anytime planners
+// otherwise use their whole time limit and so depend on the clock, and PRM's roadmap thread
 // races its solution check (repeatable on the approach problems, not by design). Every solution is simplified (OMPL's PathSimplifier
 // until it stops improving) and then verified continuously (motion.hpp): a path with a contact
 // between the discrete checks is returned with status Unverified, never as solved.
@@ -34,6 +35,10 @@ const char* planStatusName(PlanStatus status);  // "solved", "invalid start", ..
 
 struct PlanOptions {
   double timeLimit = 1.0;  // s of planning, wall clock (a PlannerTerminationCondition, no thread)
+  // Stop at the first exact solution, also for an anytime planner (RRTstar, PRMstar, ...), which
+  // otherwise improves its path until timeLimit. With it a generous timeLimit is only a guard
+  // against a planner that never finds one: what a test on a loaded or instrumented machine needs.
+  bool untilFirstSolution = false;
   std::uint64_t seed = 1;
   bool simplify = true;
   bool verify = true;            // the continuous check of the final path

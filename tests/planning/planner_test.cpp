@@ -16,11 +16,20 @@ const std::shared_ptr<const planning::CollisionModel>& obstacleModel() {
   return m;
 }
 
-planning::PlanResult planWith(const planning::PlanningProblem& p, const std::string& type, std::uint64_t seed) {
+// The tests stop a planner at its first solution, so the time limit is only a guard against one
+// that never finds it: a test must not race the wall clock (an instrumented build on a loaded
+// machine plans many times slower), and the same seed then gives the same path however slow.
+planning::PlanOptions firstSolution() {
   planning::PlanOptions o;
-  o.seed = seed;
-  o.timeLimit = 1.0;
+  o.timeLimit = 120.0;
+  o.untilFirstSolution = true;
   o.measureClearance = false;
+  return o;
+}
+
+planning::PlanResult planWith(const planning::PlanningProblem& p, const std::string& type, std::uint64_t seed) {
+  planning::PlanOptions o = firstSolution();
+  o.seed = seed;
   return planning::plan(p, planning::plannerOfType(type), o);
 }
 
@@ -41,17 +50,28 @@ TEST(Planner, EveryRegisteredPlannerSolvesTheEasyApproach) {
     planning::PlannerSpec spec = planning::plannerOfType(type);
     for (const auto& s : set)
       if (s.type == type) spec = s;
-    planning::PlanOptions o;
-    o.timeLimit = 1.0;
-    o.measureClearance = false;
-    const auto r = planning::plan(problem, spec, o);
+    const auto r = planning::plan(problem, spec, firstSolution());
     EXPECT_TRUE(r.solved()) << type << ": " << r.message;
-    // It stops at its time limit (the margin is for a loaded machine; speed is the benchmark's job).
-    EXPECT_LE(r.planSeconds, o.timeLimit + 1.0) << type;
     ASSERT_FALSE(r.path.empty()) << type;
     EXPECT_EQ((r.path.front() - problem.start).norm(), 0.0) << type;
     EXPECT_LT((r.path.back() - problem.goals.front()).norm(), 1e-9) << type;
   }
+}
+
+TEST(Planner, AnAnytimePlannerImprovesUntilItsTimeLimitUnlessTheFirstSolutionStopsIt) {
+  // RRTstar's objective (path length, no cost threshold) is never satisfied, so only the
+  // termination condition ends it: the time limit, or the first solution when asked (else this
+  // test would wait out firstSolution()'s 120 s guard). A bound from below only: a loaded machine
+  // makes planning slower, never faster.
+  const auto problem = test::valveApproach(test::tankModel());
+  planning::PlanOptions anytime;
+  anytime.timeLimit = 1.0;
+  anytime.measureClearance = false;
+  const auto improved = planning::plan(problem, planning::plannerOfType("RRTstar"), anytime);
+  ASSERT_TRUE(improved.solved()) << improved.message;
+  EXPECT_GE(improved.planSeconds, anytime.timeLimit);
+  const auto first = planning::plan(problem, planning::plannerOfType("RRTstar"), firstSolution());
+  ASSERT_TRUE(first.solved()) << first.message;
 }
 
 TEST(Planner, TheBarForcesADetourThatIsVerified) {
