@@ -117,7 +117,14 @@ void TipProjection::project(const ob::State* state, Eigen::Ref<Eigen::VectorXd> 
 
 std::shared_ptr<ompl::geometric::SimpleSetup> makeSetup(const PlanningProblem& problem) {
   const model::ArmModel& arm = problem.scene->model().arm();
-  auto setup = std::make_shared<ompl::geometric::SimpleSetup>(makeArmSpace(arm));
+  // Cleared before it is deleted: OMPL 1.5's LazyPRM (and LazyPRMstar) frees its roadmap's states
+  // in clear() but not in its destructor, so every plan leaked them (ompl/ompl#833, CVE-2021-41490,
+  // fixed after Debian's 1.5.2); for every other planner clear() is what its destructor does.
+  std::shared_ptr<ompl::geometric::SimpleSetup> setup(new ompl::geometric::SimpleSetup(makeArmSpace(arm)),
+                                                      [](ompl::geometric::SimpleSetup* s) {
+                                                        s->clear();
+                                                        delete s;
+                                                      });
   const ob::SpaceInformationPtr& si = setup->getSpaceInformation();
   si->setStateValidityChecker(std::make_shared<ArmValidityChecker>(si, problem.scene, problem.jaw));
   si->setMotionValidator(std::make_shared<ArmMotionValidator>(si, problem.scene, problem.jaw, problem.resolution));
