@@ -24,7 +24,8 @@ std::uintmax_t checkInputFile(const std::filesystem::path& file, std::uintmax_t 
   const std::string name = file.string();
   std::error_code ec;
   const auto status = std::filesystem::status(file, ec);
-  if (!std::filesystem::exists(status)) throw InputError({name, 0}, "", "no such file");
+  if (status.type() == std::filesystem::file_type::not_found) throw InputError({name, 0}, "", "no such file");
+  if (ec) throw InputError({name, 0}, "", "cannot open: " + ec.message());  // a name too long, a folder not searchable
   if (std::filesystem::is_directory(status)) throw InputError({name, 0}, "", "is a folder, not " + what);
   // A device or a pipe has no size to check beforehand (/dev/zero never ends).
   if (!std::filesystem::is_regular_file(status)) throw InputError({name, 0}, "", "is not a regular file (" + what + " must be one)");

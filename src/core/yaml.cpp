@@ -277,7 +277,12 @@ void YamlMap::readPath(const std::string& key, std::filesystem::path& out) {
   if (text.empty()) throw error(key, "expected a file name, got an empty string");
   std::filesystem::path p(text);
   if (p.is_relative()) p = std::filesystem::path(*file_).parent_path() / p;
-  if (!std::filesystem::exists(p)) throw error(key, "no such file: " + p.string());
+  // Not the throwing exists(): a name the system refuses (longer than NAME_MAX, as a quoted
+  // scalar that runs on over the following lines gives; found by fuzz_study) is the key's error.
+  std::error_code ec;
+  const bool found = std::filesystem::exists(p, ec);
+  if (ec) throw error(key, "cannot look for '" + p.string() + "': " + ec.message());
+  if (!found) throw error(key, "no such file: " + p.string());
   out = p.lexically_normal();
 }
 

@@ -45,7 +45,8 @@ namespace {
 class SizeLimitedIOSystem : public Assimp::DefaultIOSystem {
  public:
   Assimp::IOStream* Open(const char* file, const char* mode) override {
-    if (std::filesystem::exists(file)) {
+    std::error_code ec;
+    if (std::filesystem::exists(file, ec) || ec) {  // ec: a name the system refuses, which checkInputFile reports
       try {
         core::checkInputFile(file, core::kMaxMeshBytes, "a mesh file");
       } catch (const core::InputError& e) {

@@ -31,6 +31,8 @@ TEST(InputFile, ReadsAFileWithinTheLimit) {
 
 TEST(InputFile, MissingFoldersAndDevicesAreLocatedErrors) {
   EXPECT_EQ(errorOf([] { checkInputFile("/nonexistent/x.yaml", kMiB, "a YAML file"); }), "/nonexistent/x.yaml: no such file");
+  const std::string tooLong = "/tmp/" + std::string(300, 'x') + ".yaml";
+  EXPECT_EQ(errorOf([&] { checkInputFile(tooLong, kMiB, "a YAML file"); }), tooLong + ": cannot open: File name too long");
   const auto dir = std::filesystem::temp_directory_path();
   EXPECT_EQ(errorOf([&] { checkInputFile(dir, kMiB, "a YAML file"); }), dir.string() + ": is a folder, not a YAML file");
   EXPECT_EQ(errorOf([] { checkInputFile("/dev/zero", kMiB, "a mesh"); }), "/dev/zero: is not a regular file (a mesh must be one)");

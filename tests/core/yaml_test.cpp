@@ -55,6 +55,18 @@ TEST(YamlMap, BoundsAndNonFiniteNumbers) {
   EXPECT_EQ(errorOf([&] { x.read("word", v); }), "test.yaml:5: x.word: expected a number, got 'abc'");
 }
 
+TEST(YamlMap, AFileNameTheSystemRefusesIsTheKeysError) {
+  // A quoted scalar left open runs on over the next lines into one name longer than NAME_MAX (in
+  // a folder that exists, else the missing folder is what the system says).
+  YamlMap m = parse("world: '/tmp/tank.yaml\ntasks: valve\n" + std::string(300, 'v') + ": 1\n");
+  std::filesystem::path world;
+  const std::string error = errorOf([&] { m.readPath("world", world); });
+  EXPECT_EQ(error.rfind("test.yaml:1: world: cannot look for '", 0), 0u) << error;
+  EXPECT_NE(error.find("': File name too long"), std::string::npos) << error;
+  YamlMap missing = parse("world: nowhere.yaml\n");
+  EXPECT_EQ(errorOf([&] { missing.readPath("world", world); }), "test.yaml:1: world: no such file: nowhere.yaml");
+}
+
 TEST(YamlMap, DegreesSuffix) {
   YamlMap m = parse("a: 90deg\n");
   double a = 0;
