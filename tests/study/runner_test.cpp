@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -91,33 +92,48 @@ TEST(Runner, ATrialThatThrowsOrCrashesIsARowAndTheStudyGoesOn) {
 
 TEST(Runner, ResumeAfterKillLosesAndDuplicatesNothing) {
   const study::StudySpec spec = smallStudy("resume", 10);
-  const auto out = spec.file.parent_path() / "out";
-  const study::TrialFunction slow = [](std::shared_ptr<const model::World> w, const std::vector<model::Task>& t, std::uint64_t seed, double limit) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(150));
+  const auto dir = spec.file.parent_path();
+  const auto out = dir / "out";
+  // While the gate file is there, the trials after the first three wait for it (each trial is a
+  // process of its own: a ticket file made with O_EXCL numbers them), so the kill comes after
+  // exactly three rows however fast or slow the machine is: the test waits on that, not a clock.
+  const auto gate = dir / "gate";
+  std::ofstream(gate).put('\n');
+  const study::TrialFunction gated = [dir, gate](std::shared_ptr<const model::World> w, const std::vector<model::Task>& t,
+                                                 std::uint64_t seed, double limit) {
+    int ticket = 0, fd = -1;
+    while ((fd = ::open((dir / ("ticket-" + std::to_string(ticket))).c_str(), O_CREAT | O_EXCL | O_WRONLY, 0644)) < 0) ++ticket;
+    ::close(fd);
+    while (ticket >= 3 && std::filesystem::exists(gate)) std::this_thread::sleep_for(std::chrono::milliseconds(10));
     return test::standInTrial(w, t, seed, limit);
   };
-  // A study process, killed with SIGKILL once a few trials are in.
+  // A study process, killed with SIGKILL once three trials are in.
   const pid_t pid = ::fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
     ::setpgid(0, 0);  // its trial processes go with it
-    study::runStudy(spec, options(out, 2), test::sourceDir(), slow);
+    study::runStudy(spec, options(out, 2), test::sourceDir(), gated);
     ::_exit(0);
   }
   ::setpgid(pid, pid);
   const auto csv = out / "trials.csv";
-  for (int wait = 0; wait < 200; ++wait) {
+  bool studyEnded = false;
+  while (!(std::filesystem::exists(csv) && study::sortedRows(csv).size() >= 4)) {
+    if (::waitpid(pid, nullptr, WNOHANG) == pid) {
+      studyEnded = true;
+      break;
+    }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    if (std::filesystem::exists(csv) && study::sortedRows(csv).size() >= 4) break;
   }
+  ASSERT_FALSE(studyEnded) << "the study ended before three rows were written";
   ::kill(-pid, SIGKILL);
   ::waitpid(pid, nullptr, 0);
   const std::size_t before = study::sortedRows(csv).size() - 1;
-  ASSERT_GE(before, 3u);
-  ASSERT_LT(before, 10u) << "the kill came too late to test anything";
+  ASSERT_EQ(before, 3u);
+  std::filesystem::remove(gate);
   study::RunOptions again = options(out, 2);
   again.resume = true;
-  const study::RunSummary s = study::runStudy(spec, again, test::sourceDir(), slow);
+  const study::RunSummary s = study::runStudy(spec, again, test::sourceDir(), gated);
   EXPECT_EQ(s.skipped, static_cast<int>(before));
   EXPECT_EQ(s.ran, 10 - static_cast<int>(before));
   const auto reference = spec.file.parent_path() / "reference";
