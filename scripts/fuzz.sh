@@ -6,10 +6,15 @@
 #                                              trajectory_csv urdf mesh (default: all)
 #   scripts/fuzz.sh --runs N [TARGET...]       each target for N executions instead, with no
 #                                              time limit (the long run: N = 1000000)
+#   FUZZ_SANITIZE=undefined scripts/fuzz.sh --runs N [TARGET...]
+#                                              the same without AddressSanitizer (build-fuzz-ub):
+#                                              several times faster (the mesh target ~40x), for
+#                                              a long run; then `scripts/fuzz.sh --runs 0 TARGET`
+#                                              replays the corpus it grew under ASan
 # Prints each target's executions and coverage; exit 1 when a target found anything (a crash,
 # an escaped exception, a sanitizer report, a leak, a hang over 60 s, more than 2 GB of memory),
 # with the input that did it in build-fuzz/findings/TARGET/. Corpora grow in build-fuzz/corpus/
-# from run to run. Needs Debian's clang and libfuzzer-14-dev (scripts/setup.sh).
+# (for either build) from run to run. Needs Debian's clang and libfuzzer-14-dev (scripts/setup.sh).
 # Speed: every execution writes its input to a file and reads it with the reader the CLI uses.
 # The study target keeps one model::LoadCache across inputs (the URDF and meshes parsed once, as
 # loadStudy does within one study), so its time goes to the study and world readers. The mesh
@@ -29,19 +34,25 @@ else
   [ $# -gt 0 ] && shift
 fi
 targets=${*:-world_yaml study planner_set trajectory_csv urdf mesh}
-build=${FUZZ_BUILD:-build-fuzz}
+sanitize=${FUZZ_SANITIZE:-address,undefined}
+case $sanitize in
+  address,undefined) build=${FUZZ_BUILD:-build-fuzz} ;;
+  undefined) build=${FUZZ_BUILD:-build-fuzz-ub} ;;
+  *) echo "fuzz: FUZZ_SANITIZE must be address,undefined or undefined, not '$sanitize'" >&2; exit 2 ;;
+esac
+corpus=build-fuzz/corpus
 mkdir -p "$build"
 
-CC=clang CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPANELSIM_SANITIZE=address,undefined \
+CC=clang CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPANELSIM_SANITIZE="$sanitize" \
   -DPANELSIM_FUZZ=ON -DPANELSIM_BUILD_TESTS=OFF -DPANELSIM_BUILD_BENCHMARKS=OFF > "$build/configure.log" 2>&1 ||
   { cat "$build/configure.log" >&2; exit 1; }
 cmake --build "$build" -j2 --target fuzzers
 
-# --- seeds and dictionaries, remade from the repository's files on every run ---
-seeds="$build/seeds"
-rm -rf "$seeds"
-mkdir -p "$seeds"
-for t in world_yaml study planner_set trajectory_csv urdf mesh; do mkdir -p "$seeds/$t" "$build/corpus/$t" "$build/findings/$t"; done
+# --- seeds and dictionaries, remade from the repository's files on every run, in a folder of
+# the run's own (two runs of different targets may share a build: a long run beside a short one)
+seeds=$(mktemp -d "$build/seeds.XXXXXX")
+trap 'rm -rf "$seeds"' EXIT
+for t in world_yaml study planner_set trajectory_csv urdf mesh; do mkdir -p "$seeds/$t" "$corpus/$t" "$build/findings/$t"; done
 cp worlds/*.yaml "$seeds/world_yaml/"
 for s in results/*/study.yaml; do cp "$s" "$seeds/study/$(basename "$(dirname "$s")").yaml"; done
 cp planners/*.yaml "$seeds/planner_set/"
@@ -105,7 +116,7 @@ for t in $targets; do
   status=0
   start=$(date +%s)
   "$build/tests/fuzz/fuzz_$t" -max_total_time="$seconds" ${runs:+-runs=$runs} -timeout=60 -rss_limit_mb=2048 -print_final_stats=1 \
-    -dict="$seeds/$d" -artifact_prefix="$build/findings/$t/" "$build/corpus/$t" "$seeds/$t" > "$log" 2>&1 || status=$?
+    -dict="$seeds/$d" -artifact_prefix="$build/findings/$t/" "$corpus/$t" "$seeds/$t" > "$log" 2>&1 || status=$?
   wall=$(($(date +%s) - start))
   executed=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || true)
   last=$(grep -E '^#[0-9]+' "$log" | tail -1 | grep -o 'cov: [0-9]* ft: [0-9]* corp: [0-9]*' || true)
