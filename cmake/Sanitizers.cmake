@@ -21,10 +21,16 @@ if(PANELSIM_SANITIZE)
   if(PANELSIM_SANITIZE STREQUAL "address,undefined")
     # What a program built without the sanitizers (Debian's python3) must load first to load an
     # instrumented library: GCC's shared AddressSanitizer runtime (the Python module's tests
-    # preload it, python/CMakeLists.txt). None with clang, whose runtime is static.
+    # preload it, python/CMakeLists.txt), and libstdc++ with it: python3 does not link libstdc++,
+    # so without it ASan finds no __cxa_throw to forward to when it starts, and the first C++
+    # exception (a located error raised for Python) aborts with "CHECK failed: ... real___cxa_throw".
+    # None with clang, whose runtime is static.
     if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
       execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
-                      OUTPUT_VARIABLE PANELSIM_SANITIZER_PRELOAD OUTPUT_STRIP_TRAILING_WHITESPACE)
+                      OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+      execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so.6
+                      OUTPUT_VARIABLE cxx_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+      set(PANELSIM_SANITIZER_PRELOAD "${asan_runtime}:${cxx_runtime}")  # LD_PRELOAD's list, in order
     endif()
   endif()
 endif()
