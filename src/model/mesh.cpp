@@ -5,9 +5,11 @@
 
 #include <assimp/DefaultIOSystem.h>
 #include <assimp/Importer.hpp>
+#include <algorithm>
 #include <cctype>
 #include <fstream>
 #include <functional>
+#include <initializer_list>
 
 #include "core/error.hpp"
 #include "core/input_file.hpp"
@@ -39,9 +41,26 @@ TriangleMesh TriangleMesh::transformed(const core::Pose& M) const {
 }
 
 namespace {
+// A file that starts with a Unicode byte-order mark: assimp 5.2 (Debian's 5.2.5) converts such a
+// text file in place before any importer parses it (BaseImporter::ConvertToUTF8, which the STL
+// importer runs on binary files too, and the OBJ importer on material libraries), and that
+// conversion writes and reads past its buffer (assimp#6027, #6780, #6877; fuzz_mesh corrupted the
+// heap with one). OBJ, MTL and STL files are ASCII or binary, so the marks are refused: the UTF-8
+// one, UTF-16's either way (which UTF-32's begin with too) and UTF-32 big-endian's.
+void refuseByteOrderMark(const std::filesystem::path& file) {
+  unsigned char head[4] = {1, 1, 1, 1};
+  std::ifstream(file, std::ios::binary).read(reinterpret_cast<char*>(head), sizeof head);
+  const auto starts = [&](std::initializer_list<unsigned char> mark) { return std::equal(mark.begin(), mark.end(), head); };
+  if (starts({0xEF, 0xBB, 0xBF}) || starts({0xFF, 0xFE}) || starts({0xFE, 0xFF}) || starts({0x00, 0x00, 0xFE, 0xFF})) {
+    throw core::InputError({file.string(), 0}, "",
+                           "starts with a Unicode byte-order mark, which assimp 5.2 mishandles (save it as plain ASCII or binary)");
+  }
+}
+
 // Every file assimp opens for a mesh (the mesh itself, an OBJ's material library) is measured
-// first: one over core::kMaxMeshBytes, or a device, is refused before assimp reads a byte of it.
-// A missing material library stays assimp's business (it loads the geometry without it).
+// first: one over core::kMaxMeshBytes, or a device, is refused before assimp reads a byte of it,
+// and so is one with a byte-order mark. A missing material library stays assimp's business (it
+// loads the geometry without it).
 class SizeLimitedIOSystem : public Assimp::DefaultIOSystem {
  public:
   Assimp::IOStream* Open(const char* file, const char* mode) override {
@@ -49,6 +68,7 @@ class SizeLimitedIOSystem : public Assimp::DefaultIOSystem {
     if (std::filesystem::exists(file, ec) || ec) {  // ec: a name the system refuses, which checkInputFile reports
       try {
         core::checkInputFile(file, core::kMaxMeshBytes, "a mesh file");
+        refuseByteOrderMark(file);
       } catch (const core::InputError& e) {
         if (refused.empty()) refused = e.what();
         return nullptr;

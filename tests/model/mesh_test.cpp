@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <fstream>
+#include <utility>
+#include <vector>
 
 #include "core/error.hpp"
 #include "model/test_support.hpp"
@@ -70,6 +72,32 @@ TEST(Mesh, FilesPastTheLimitsAreRefusedBeforeTheyAreRead) {
   std::filesystem::resize_file(dir / "huge.mtl", 2ull << 30);
   std::ofstream(dir / "with_mtl.obj") << "mtllib huge.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
   EXPECT_EQ(message(dir / "with_mtl.obj"), (dir / "huge.mtl").string() + ": is 2 GiB, more than the 64 MiB a mesh file may have");
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Mesh, AFileWithAByteOrderMarkIsRefusedBeforeAssimpConvertsIt) {
+  // assimp 5.2 converts these in place and overruns its buffer (mesh.cpp says where).
+  const auto dir = std::filesystem::temp_directory_path() / "panelsim_mesh_bom";
+  std::filesystem::create_directories(dir);
+  const std::string tail = "solid a\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 0\n  vertex 1 0 0\n  vertex 0 1 0\n endloop\nendfacet\nendsolid a\n";
+  const std::vector<std::pair<std::string, std::string>> marks = {
+      {"utf8", "\xEF\xBB\xBF"}, {"utf16le", "\xFF\xFE"}, {"utf16be", "\xFE\xFF"},
+      {"utf32le", std::string("\xFF\xFE\x00\x00", 4)}, {"utf32be", std::string("\x00\x00\xFE\xFF", 4)}};
+  const std::string why = ": starts with a Unicode byte-order mark, which assimp 5.2 mishandles (save it as plain ASCII or binary)";
+  for (const auto& [name, mark] : marks) {
+    const auto stl = dir / (name + ".stl");
+    std::ofstream(stl, std::ios::binary) << mark << tail;
+    EXPECT_EQ(message(stl), stl.string() + why) << name;
+    // An OBJ's material library is read the same way.
+    const auto mtl = dir / (name + ".mtl");
+    std::ofstream(mtl, std::ios::binary) << mark << "newmtl a\nKd 1 1 1\n";
+    const auto obj = dir / (name + ".obj");
+    std::ofstream(obj) << "mtllib " << name << ".mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    EXPECT_EQ(message(obj), mtl.string() + why) << name;
+  }
+  // The same STL without a mark loads.
+  std::ofstream(dir / "plain.stl") << tail;
+  EXPECT_EQ(model::loadMesh({dir / "plain.stl"}).triangles.size(), 1u);
   std::filesystem::remove_all(dir);
 }
 
