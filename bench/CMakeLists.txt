@@ -7,3 +7,9 @@ foreach(source ${bench_sources})
   target_compile_definitions(${name} PRIVATE PANELSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   panelsim_warnings(${name})
 endforeach()
+
+# A program that prints figures rather than timing code: the coverage of edge's interval on
+# simulated truth curves.
+add_executable(edge_interval_coverage edge_interval_coverage.cpp)
+target_link_libraries(edge_interval_coverage PRIVATE panelsim_study)
+panelsim_warnings(edge_interval_coverage)

@@ -4,14 +4,13 @@
 #include <cmath>
 #include <limits>
 
-#include "study/logistic.hpp"
-
 namespace panelsim::study {
 namespace {
 
 // Slopes in units of the window's half-width: a step rises over a millionth of it.
 constexpr double kSlopeLimit = 1e6;
 constexpr int kScanPoints = 241;
+constexpr int kGolden = 80;
 
 double softplus(double eta) { return eta > 0 ? eta + std::log1p(std::exp(-eta)) : std::log1p(std::exp(eta)); }
 
@@ -71,6 +70,88 @@ struct Scaled {
   }
 };
 
+// Candidates for x*: a fine scan of the window, every trial's value and the midpoints between
+// neighbouring values (where a step's best place lies).
+std::vector<double> candidates(const Scaled& s) {
+  std::vector<double> u;
+  for (int i = 0; i < kScanPoints; ++i) u.push_back(-1.0 + 2.0 * i / (kScanPoints - 1));
+  std::vector<double> values;
+  for (const TrialGroup& g : s.groups)
+    if (g.x > -1.0 && g.x < 1.0) values.push_back(g.x);
+  std::sort(values.begin(), values.end());
+  values.erase(std::unique(values.begin(), values.end()), values.end());
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    u.push_back(values[i]);
+    if (i + 1 < values.size()) u.push_back(0.5 * (values[i] + values[i + 1]));
+  }
+  std::sort(u.begin(), u.end());
+  u.erase(std::unique(u.begin(), u.end()), u.end());
+  return u;
+}
+
+// The best curve of all: its log-likelihood and its x* (in window units), the best candidate
+// refined by golden section between its neighbours.
+struct Top {
+  double logLikelihood, at;
+};
+Top maximise(const Scaled& s, const std::vector<double>& u) {
+  std::vector<double> l(u.size());
+  for (std::size_t i = 0; i < u.size(); ++i) l[i] = s.profile(u[i]).first;
+  const auto best = static_cast<std::size_t>(std::max_element(l.begin(), l.end()) - l.begin());
+  double top = l[best], centre = u[best];
+  // A flat top (a step anywhere in a gap): the middle of the gap, which reaches to the candidates
+  // either side (the trials bounding it). A rounded one: refined by golden section.
+  std::size_t first = best, last = best;
+  while (first > 0 && l[first - 1] >= top - 1e-9) --first;
+  while (last + 1 < u.size() && l[last + 1] >= top - 1e-9) ++last;
+  if (first != last) {
+    centre = 0.5 * (u[first > 0 ? first - 1 : first] + u[last + 1 < u.size() ? last + 1 : last]);
+    top = std::max(top, s.profile(centre).first);
+  } else if (best > 0 && best + 1 < u.size()) {
+    const double ratio = 0.5 * (std::sqrt(5.0) - 1.0);
+    double a = u[best - 1], b = u[best + 1];
+    for (int i = 0; i < kGolden && b - a > 1e-12; ++i) {
+      const double c = b - ratio * (b - a), d = a + ratio * (b - a);
+      if (s.profile(c).first > s.profile(d).first) b = d;
+      else a = c;
+    }
+    const double refined = 0.5 * (a + b), lr = s.profile(refined).first;
+    if (lr > top) {
+      top = lr;
+      centre = refined;
+    }
+  }
+  return {top, centre};
+}
+
+// One bound of the interval where the profile deviance 2 (top − profile) stays within `cutoff`,
+// side −1 the low one: walk out over the candidates to the first beyond it, then bisect.
+void setBound(Crossing& out, const Scaled& s, const std::vector<double>& u, const Top& top, int side, double cutoff) {
+  const auto deviance = [&](double at) { return 2.0 * (top.logLikelihood - s.profile(at).first); };
+  double inside = top.at, outside = NAN;
+  for (std::size_t k = 0; k < u.size(); ++k) {
+    const std::size_t i = side < 0 ? u.size() - 1 - k : k;
+    if ((side < 0 && u[i] >= top.at) || (side > 0 && u[i] <= top.at)) continue;
+    if (deviance(u[i]) > cutoff) {
+      outside = u[i];
+      break;
+    }
+    inside = u[i];
+  }
+  const bool open = std::isnan(outside);
+  double bound = side < 0 ? -1.0 : 1.0;
+  if (!open) {
+    for (int i = 0; i < 60 && std::abs(outside - inside) > 1e-10; ++i) {
+      const double mid = 0.5 * (inside + outside);
+      (deviance(mid) > cutoff ? outside : inside) = mid;
+    }
+    bound = 0.5 * (inside + outside);
+  }
+  (side < 0 ? out.low : out.high) = s.centre + s.half * bound;
+  (side < 0 ? out.lowOpen : out.highOpen) = open;
+  (side < 0 ? out.cutoffLow : out.cutoffHigh) = cutoff;
+}
+
 }  // namespace
 
 double Crossing::width() const { return lowOpen || highOpen ? std::numeric_limits<double>::infinity() : high - low; }
@@ -86,83 +167,24 @@ ProfilePoint profileAt(const std::vector<TrialGroup>& trials, double level, Dire
   return {l, s.sign * t / s.half, t >= kSlopeLimit};
 }
 
-Crossing fitCrossing(const std::vector<TrialGroup>& trials, double level, Direction direction, double windowLow, double windowHigh) {
+Crossing fitCrossing(const std::vector<TrialGroup>& trials, double level, Direction direction, double windowLow, double windowHigh, double cutoffLow,
+                     double cutoffHigh) {
   const Scaled s(trials, level, direction, windowLow, windowHigh);
-  // Candidates for x*: a fine scan of the window, every trial's value and the midpoints between
-  // neighbouring values (where a step's best place lies).
-  std::vector<double> u;
-  for (int i = 0; i < kScanPoints; ++i) u.push_back(-1.0 + 2.0 * i / (kScanPoints - 1));
-  std::vector<double> values;
-  for (const TrialGroup& g : s.groups)
-    if (g.x > -1.0 && g.x < 1.0) values.push_back(g.x);
-  std::sort(values.begin(), values.end());
-  values.erase(std::unique(values.begin(), values.end()), values.end());
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    u.push_back(values[i]);
-    if (i + 1 < values.size()) u.push_back(0.5 * (values[i] + values[i + 1]));
-  }
-  std::sort(u.begin(), u.end());
-  u.erase(std::unique(u.begin(), u.end()), u.end());
-  std::vector<double> l(u.size());
-  for (std::size_t i = 0; i < u.size(); ++i) l[i] = s.profile(u[i]).first;
-
-  const auto best = static_cast<std::size_t>(std::max_element(l.begin(), l.end()) - l.begin());
-  double top = l[best], centre = u[best];
-  // A flat top (a step anywhere in a gap): the middle of the gap, which reaches to the candidates
-  // either side (the trials bounding it). A rounded one: refined by golden section.
-  std::size_t first = best, last = best;
-  while (first > 0 && l[first - 1] >= top - 1e-9) --first;
-  while (last + 1 < u.size() && l[last + 1] >= top - 1e-9) ++last;
-  if (first != last) {
-    centre = 0.5 * (u[first > 0 ? first - 1 : first] + u[last + 1 < u.size() ? last + 1 : last]);
-    top = std::max(top, s.profile(centre).first);
-  } else if (best > 0 && best + 1 < u.size()) {
-    const double ratio = 0.5 * (std::sqrt(5.0) - 1.0);
-    double a = u[best - 1], b = u[best + 1];
-    for (int i = 0; i < 80 && b - a > 1e-12; ++i) {
-      const double c = b - ratio * (b - a), d = a + ratio * (b - a);
-      if (s.profile(c).first > s.profile(d).first) b = d;
-      else a = c;
-    }
-    const double refined = 0.5 * (a + b), lr = s.profile(refined).first;
-    if (lr > top) {
-      top = lr;
-      centre = refined;
-    }
-  }
-
+  const std::vector<double> u = candidates(s);
+  const Top top = maximise(s, u);
   Crossing out;
-  out.logLikelihood = top;
-  const double t = s.profile(centre).second;
+  out.logLikelihood = top.logLikelihood;
+  const double t = s.profile(top.at).second;
   out.step = t >= kSlopeLimit;
   out.slope = s.sign * t / s.half;
-  out.estimate = s.centre + s.half * centre;
-  const auto deviance = [&](double at) { return 2.0 * (top - s.profile(at).first); };
-  // Each bound: walk out over the candidates to the first beyond χ², then bisect.
-  for (const int side : {-1, 1}) {
-    double inside = centre, outside = NAN;
-    for (std::size_t k = 0; k < u.size(); ++k) {
-      const std::size_t i = side < 0 ? u.size() - 1 - k : k;
-      if ((side < 0 && u[i] >= centre) || (side > 0 && u[i] <= centre)) continue;
-      if (deviance(u[i]) > kChiSquare95) {
-        outside = u[i];
-        break;
-      }
-      inside = u[i];
-    }
-    const bool open = std::isnan(outside);
-    double bound = side < 0 ? -1.0 : 1.0;
-    if (!open) {
-      for (int i = 0; i < 60 && std::abs(outside - inside) > 1e-10; ++i) {
-        const double mid = 0.5 * (inside + outside);
-        (deviance(mid) > kChiSquare95 ? outside : inside) = mid;
-      }
-      bound = 0.5 * (inside + outside);
-    }
-    (side < 0 ? out.low : out.high) = s.centre + s.half * bound;
-    (side < 0 ? out.lowOpen : out.highOpen) = open;
-  }
+  out.estimate = s.centre + s.half * top.at;
+  for (const int side : {-1, 1}) setBound(out, s, u, top, side, side < 0 ? cutoffLow : cutoffHigh);
   return out;
+}
+
+double bestLogLikelihood(const std::vector<TrialGroup>& trials, double level, Direction direction, double windowLow, double windowHigh) {
+  const Scaled s(trials, level, direction, windowLow, windowHigh);
+  return maximise(s, candidates(s)).logLikelihood;
 }
 
 }  // namespace panelsim::study

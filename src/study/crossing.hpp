@@ -11,6 +11,8 @@
 // penalty would keep the slope finite and pull the crossing of a high level into the successes.
 #include <vector>
 
+#include "study/logistic.hpp"
+
 namespace panelsim::study {
 
 // Trials at one value of the factor.
@@ -29,12 +31,18 @@ struct Crossing {
   double slope = 0.0;          // b of the best curve, per unit of x (signed; ±slopeLimit for a step)
   bool step = false;           // the trials do not overlap: the best curve is a step
   double logLikelihood = 0.0;  // of the best curve
+  double cutoffLow = kChiSquare95, cutoffHigh = kChiSquare95;  // the profile deviance at each bound
   double width() const;        // high − low; +∞ when open
 };
 
 // The window is where x* is looked for (and an interval reaching past it is open); a step's slope
-// is capped so that the curve rises over a millionth of the window.
-Crossing fitCrossing(const std::vector<TrialGroup>& trials, double level, Direction direction, double windowLow, double windowHigh);
+// is capped so that the curve rises over a millionth of the window. Each bound lies where the
+// profile deviance reaches its cutoff: χ²₁(0.95) unless calibrated (edge_design.hpp).
+Crossing fitCrossing(const std::vector<TrialGroup>& trials, double level, Direction direction, double windowLow, double windowHigh,
+                     double cutoffLow = kChiSquare95, double cutoffHigh = kChiSquare95);
+
+// The best curve's log-likelihood alone (fitCrossing's, without its interval).
+double bestLogLikelihood(const std::vector<TrialGroup>& trials, double level, Direction direction, double windowLow, double windowHigh);
 
 // The best curve through (x, level): its log-likelihood (2 (Crossing::logLikelihood − this) is the
 // profile deviance at x, by which the sequential design weighs the places the crossing may be)

@@ -217,7 +217,8 @@ EdgeResult runEdge(const EdgePlan& plan, const RunOptions& options, const std::f
       rows = readRows(plan, csv);
     }
     const std::vector<TrialGroup> done = groupsBefore(plan, rows, end);
-    batch.after = estimateCrossing(plan.design, done);
+    // The interval as reported, calibrated (edge_design.hpp): what progress shows and --width judges.
+    batch.after = reportedCrossing(plan.design, done, core::streamSeed(plan.spec.seed, "edge calibration " + std::to_string(end)));
     if (options.progress) {
       int k = 0;
       for (const TrialGroup& g : done) k += g.successes;

@@ -6,6 +6,7 @@
 
 #include "core/random.hpp"
 #include "study/logistic.hpp"
+#include "study/statistics.hpp"
 
 namespace panelsim::study {
 namespace {
@@ -61,6 +62,31 @@ Direction directionOf(const std::vector<TrialGroup>& trials) {
 
 Crossing estimateCrossing(const EdgeDesign& design, const std::vector<TrialGroup>& trials) {
   return fitCrossing(trials, design.level, directionOf(trials), design.windowLow(), design.windowHigh());
+}
+
+Crossing reportedCrossing(const EdgeDesign& design, const std::vector<TrialGroup>& trials, std::uint64_t seed, int runs) {
+  const Direction direction = directionOf(trials);
+  const Crossing c = fitCrossing(trials, design.level, direction, design.windowLow(), design.windowHigh());
+  int n = 0;
+  for (const TrialGroup& g : trials) n += g.trials;
+  double cutoff[2] = {kChiSquare95, kChiSquare95};
+  for (const int side : {0, 1}) {
+    if (side == 0 ? c.lowOpen : c.highOpen) continue;
+    // The null x* = bound, its slope at the constrained estimate: the best curve through it.
+    const double at = side == 0 ? c.low : c.high;
+    const double slope = profileAt(trials, design.level, direction, at, design.windowLow(), design.windowHigh()).slope;
+    const auto truth = [&](double x) { return crossingCurve(design.level, at, slope, x); };
+    std::vector<double> deviance;
+    for (int run = 0; run < runs; ++run) {
+      const std::string name = std::string("edge calibration ") + (side == 0 ? "low " : "high ") + std::to_string(run);
+      const std::vector<TrialGroup> drawn = simulateTrials(design, n, truth, core::streamSeed(seed, name));
+      const Direction d = directionOf(drawn);
+      deviance.push_back(2.0 * (bestLogLikelihood(drawn, design.level, d, design.windowLow(), design.windowHigh()) -
+                                profileAt(drawn, design.level, d, at, design.windowLow(), design.windowHigh()).logLikelihood));
+    }
+    cutoff[side] = std::max(kChiSquare95, quantile(deviance, 0.95));
+  }
+  return fitCrossing(trials, design.level, direction, design.windowLow(), design.windowHigh(), cutoff[0], cutoff[1]);
 }
 
 namespace {
@@ -190,7 +216,7 @@ std::vector<double> placeBatch(const EdgeDesign& design, const std::vector<Trial
   return x;
 }
 
-Crossing simulateEdge(const EdgeDesign& design, int trials, const std::function<double(double)>& truth, std::uint64_t seed) {
+std::vector<TrialGroup> simulateTrials(const EdgeDesign& design, int trials, const std::function<double(double)>& truth, std::uint64_t seed) {
   core::RandomStream rng(seed, "edge simulation");
   std::vector<TrialGroup> done;  // trials at the same value in one group: the same likelihood, a cheaper fit
   for (int first = 0; first < trials; first += design.batch) {
@@ -206,7 +232,11 @@ Crossing simulateEdge(const EdgeDesign& design, int trials, const std::function<
       }
     }
   }
-  return estimateCrossing(design, done);
+  return done;
+}
+
+Crossing simulateEdge(const EdgeDesign& design, int trials, const std::function<double(double)>& truth, std::uint64_t seed) {
+  return estimateCrossing(design, simulateTrials(design, trials, truth, seed));
 }
 
 GridComparison compareWithGrid(const EdgeDesign& design, const Crossing& fitted, int trials, std::uint64_t seed) {

@@ -53,6 +53,14 @@ Direction directionOf(const std::vector<TrialGroup>& trials);
 // The crossing as the design sees it: fitCrossing over its window in the fitted direction.
 Crossing estimateCrossing(const EdgeDesign& design, const std::vector<TrialGroup>& trials);
 
+// The crossing `edge` reports: estimateCrossing's, each closed bound's cutoff calibrated by the
+// parametric bootstrap of the whole design: `runs` runs of this design with as many trials,
+// simulated (from `seed`) at the best curve through that bound, each refitted; the cutoff is the
+// 0.95 quantile of their profile deviance at the bound, or χ²₁(0.95) if that is larger. The
+// design places its batches by the uncalibrated fit, a small fraction of this one's cost.
+constexpr int kCalibrationRuns = 100;
+Crossing reportedCrossing(const EdgeDesign& design, const std::vector<TrialGroup>& trials, std::uint64_t seed, int runs = kCalibrationRuns);
+
 // The delta-method variance of the crossing x* estimated from trials at x (one entry a trial) when
 // the truth is the curve through (x*, level) with slope b: (M⁻¹)₀₀ / b², M the expected Fisher
 // information in (1, x − x*). +∞ when M is singular (a slope the trials cannot tell).
@@ -65,8 +73,10 @@ std::vector<double> placeBatch(const EdgeDesign& design, const std::vector<Trial
                                const std::vector<double>& jitter);
 
 // The design run on a simulated truth (success probability as a function of the factor) for
-// `trials` trials, drawing outcomes and jitter from `seed`: what the comparison with the grid and
-// the tests use.
+// `trials` trials, drawing outcomes and jitter from `seed`: the trials it ran (those at the same
+// value in one group), and the crossing they give. What the comparison with the grid, the
+// coverage program (bench/edge_interval_coverage.cpp) and the tests use.
+std::vector<TrialGroup> simulateTrials(const EdgeDesign& design, int trials, const std::function<double(double)>& truth, std::uint64_t seed);
 Crossing simulateEdge(const EdgeDesign& design, int trials, const std::function<double(double)>& truth, std::uint64_t seed);
 
 // How the run compares with a grid of design.gridLevels values over the same range: both designs

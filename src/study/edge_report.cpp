@@ -20,13 +20,24 @@ json crossingJson(const Crossing& c) {
           {"ci95", {bound(c.low, c.lowOpen), bound(c.high, c.highOpen)}},
           {"width", bound(c.width(), c.lowOpen || c.highOpen)},
           {"slope", c.slope},
-          {"step", c.step}};
+          {"step", c.step},
+          {"deviance_cutoffs", {bound(c.cutoffLow, c.lowOpen), bound(c.cutoffHigh, c.highOpen)}}};
 }
 
 const char* kGridMethod =
     "this design and a grid of equally spaced values over the same range each simulated 200 times per size "
-    "at the fitted curve, with the same fit and interval, and their median 95% interval widths compared; 'same width' is the fewest grid "
+    "at the fitted curve, with the same fit and its uncalibrated profile interval (the chi-square cutoff 3.84 at both bounds: calibrating every simulated run would cost a bootstrap each), and their median 95% interval widths compared; 'same width' is the fewest grid "
     "trials (a multiple of the levels) whose median width is at most this design's median with the trials this run used";
+
+// "cutoffs 5.1 and 6.3 (chi-square: 3.84)"
+std::string cutoffs(const Crossing& c) {
+  const auto one = [](double v, bool open) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.3g", v);
+    return open ? std::string("open") : std::string(b);
+  };
+  return "deviance cutoffs " + one(c.cutoffLow, c.lowOpen) + " below and " + one(c.cutoffHigh, c.highOpen) + " above, against 3.84 uncalibrated";
+}
 
 }  // namespace
 
@@ -116,7 +127,8 @@ void writeEdge(const std::filesystem::path& dir, const EdgePlan& plan, const Edg
      << (!std::isfinite(g.designWidthAtSameTrials) ? std::string("nothing to compare: this design's median interval is open")
          : g.trialsForSameWidth > 0                 ? std::to_string(g.trialsForSameWidth) + " trials"
                                                     : "not within " + std::to_string(g.maxTrials) + " trials")
-     << " |\n\nGrid figures: " << kGridMethod << ". The interval: profile likelihood of a logistic curve through the crossing.\n\n";
+     << " |\n\nGrid figures: " << kGridMethod << ". The interval: profile likelihood of a logistic curve through the crossing, each bound where the profile deviance reaches "
+        "a cutoff calibrated by a parametric bootstrap of this design (" << cutoffs(c) << ").\n\n";
   md << "## Batches\n\n| trials | placed | estimate after | 95% after |\n|---|---|---|---|\n";
   for (const EdgeBatch& e : result.batches)
     md << "| " << e.first << "–" << e.first + static_cast<std::uint64_t>(e.trials) - 1 << " | " << v(e.low) << " … " << v(e.high) << " | " << v(e.after.estimate)

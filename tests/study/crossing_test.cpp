@@ -55,3 +55,23 @@ TEST(Crossing, AllSuccessesLeaveTheFarSideOpen) {
   EXPECT_TRUE(c.highOpen);
   EXPECT_FALSE(std::isfinite(c.width()));
 }
+
+TEST(Crossing, ALargerCutoffWidensTheIntervalAroundTheSameEstimate) {
+  std::vector<study::TrialGroup> trials{{0.0, 4, 4}, {0.2, 4, 4}, {0.4, 4, 3}, {0.6, 4, 2}, {0.8, 4, 1}, {1.0, 4, 0}};
+  const study::Crossing c = study::fitCrossing(trials, 0.9, study::Direction::Falling, -0.5, 1.5);
+  const study::Crossing wide = study::fitCrossing(trials, 0.9, study::Direction::Falling, -0.5, 1.5, 6.0, 8.0);
+  EXPECT_EQ(c.cutoffLow, study::kChiSquare95);
+  EXPECT_EQ(wide.estimate, c.estimate);
+  EXPECT_EQ(wide.logLikelihood, c.logLikelihood);
+  EXPECT_LT(wide.low, c.low);
+  EXPECT_GT(wide.high, c.high);
+  EXPECT_EQ(wide.cutoffLow, 6.0);
+  EXPECT_EQ(wide.cutoffHigh, 8.0);
+  // Each bound where the profile deviance reaches its own cutoff.
+  const auto deviance = [&](double x) {
+    return 2 * (c.logLikelihood - study::profileAt(trials, 0.9, study::Direction::Falling, x, -0.5, 1.5).logLikelihood);
+  };
+  EXPECT_NEAR(deviance(wide.low), 6.0, 1e-6);
+  EXPECT_NEAR(deviance(wide.high), 8.0, 1e-6);
+  EXPECT_NEAR(study::bestLogLikelihood(trials, 0.9, study::Direction::Falling, -0.5, 1.5), c.logLikelihood, 1e-12);
+}

@@ -139,7 +139,9 @@ TEST(Edge, FindsAKnownThresholdTheSameForAnyThreadCount) {
   EXPECT_TRUE(one.crossing.step);
   EXPECT_LE(one.crossing.low, 0.8);
   EXPECT_GE(one.crossing.high, 0.8);
-  EXPECT_LT(one.crossing.width(), 0.7 / 6) << "four batches, half of each later one filling the gap, narrow a 0.7-wide range";
+  // The design's own (uncalibrated) interval narrows to about a sixth of the range; the reported
+  // one's calibrated cutoffs (≥ 3.84) widen it a little.
+  EXPECT_LT(one.crossing.width(), 0.7 / 5) << "four batches, half of each later one filling the gap, narrow a 0.7-wide range";
   EXPECT_EQ(one.direction, study::Direction::Falling);
   // Every batch after the first lies within the interval the batches before it left.
   for (std::size_t b = 1; b < one.batches.size(); ++b) {
