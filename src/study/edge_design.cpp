@@ -15,6 +15,7 @@ constexpr int kDensityPoints = 201;
 constexpr int kPriorPoints = 9;   // curves the variance is averaged over
 constexpr int kCandidates = 201;  // places in the range a trial may go
 constexpr int kComparisonRuns = 200;  // simulated runs per design and size in the comparison
+constexpr int kCalibrationRounds = 2;  // at the χ² bounds, then at the bounds that gives
 
 bool outcomesVary(const std::vector<TrialGroup>& trials) {
   int n = 0, k = 0;
@@ -64,29 +65,34 @@ Crossing estimateCrossing(const EdgeDesign& design, const std::vector<TrialGroup
   return fitCrossing(trials, design.level, directionOf(trials), design.windowLow(), design.windowHigh());
 }
 
-Crossing reportedCrossing(const EdgeDesign& design, const std::vector<TrialGroup>& trials, std::uint64_t seed, int runs) {
+Crossing reportedCrossing(const EdgeDesign& design, const std::vector<TrialGroup>& trials, std::uint64_t seed) {
   const Direction direction = directionOf(trials);
-  const Crossing c = fitCrossing(trials, design.level, direction, design.windowLow(), design.windowHigh());
+  Crossing c = fitCrossing(trials, design.level, direction, design.windowLow(), design.windowHigh());
   int n = 0;
   for (const TrialGroup& g : trials) n += g.trials;
-  double cutoff[2] = {kChiSquare95, kChiSquare95};
-  for (const int side : {0, 1}) {
-    if (side == 0 ? c.lowOpen : c.highOpen) continue;
-    // The null x* = bound, its slope at the constrained estimate: the best curve through it.
-    const double at = side == 0 ? c.low : c.high;
+  // The 0.95 quantile of the profile deviance at x* = at over runs of the design at the null's
+  // best curve (its slope at the constrained estimate).
+  const auto quantileAt = [&](double at, const std::string& name) {
     const double slope = profileAt(trials, design.level, direction, at, design.windowLow(), design.windowHigh()).slope;
     const auto truth = [&](double x) { return crossingCurve(design.level, at, slope, x); };
     std::vector<double> deviance;
-    for (int run = 0; run < runs; ++run) {
-      const std::string name = std::string("edge calibration ") + (side == 0 ? "low " : "high ") + std::to_string(run);
-      const std::vector<TrialGroup> drawn = simulateTrials(design, n, truth, core::streamSeed(seed, name));
+    for (int run = 0; run < design.calibrationRuns; ++run) {
+      const std::vector<TrialGroup> drawn = simulateTrials(design, n, truth, core::streamSeed(seed, name + " " + std::to_string(run)));
       const Direction d = directionOf(drawn);
       deviance.push_back(2.0 * (bestLogLikelihood(drawn, design.level, d, design.windowLow(), design.windowHigh()) -
                                 profileAt(drawn, design.level, d, at, design.windowLow(), design.windowHigh()).logLikelihood));
     }
-    cutoff[side] = std::max(kChiSquare95, quantile(deviance, 0.95));
+    return quantile(deviance, 0.95);
+  };
+  double cutoff = kChiSquare95;
+  for (int round = 0; round < kCalibrationRounds; ++round) {
+    const double before = cutoff;
+    if (!c.lowOpen) cutoff = std::max(cutoff, quantileAt(c.low, "edge calibration low " + std::to_string(round)));
+    if (!c.highOpen) cutoff = std::max(cutoff, quantileAt(c.high, "edge calibration high " + std::to_string(round)));
+    if (cutoff == before) break;
+    c = fitCrossing(trials, design.level, direction, design.windowLow(), design.windowHigh(), cutoff, cutoff);
   }
-  return fitCrossing(trials, design.level, direction, design.windowLow(), design.windowHigh(), cutoff[0], cutoff[1]);
+  return c;
 }
 
 namespace {

@@ -20,8 +20,11 @@
 // bisection would, and the other half goes by the variance of the curves of finite slope beside it.
 // (Filling the gap with the whole batch, as the design before did, narrows a steep smooth curve's
 // interval too soon: simulated at 24–36 trials its 95% interval held such a crossing 76–87% of the
-// time; with half the batch 83–92%, still short of 95%, the profile interval's own small-sample
-// limit under near-separation.)
+// time; with half the batch 83–92%.) Still short of 95%, and not the profile interval's fault
+// alone: on a 6-level grid the same fit's χ² interval holds the same curves 93–100% of the time
+// at 36 trials, so the shortfall is the design's, which puts its trials where the interval so far
+// says the crossing is (bench/edge_interval_coverage, --design grid). Hence the reported interval
+// is calibrated by runs of the design itself (reportedCrossing).
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -41,6 +44,7 @@ struct EdgeDesign {
   // cell of the study's grid alike (with trial i at level i mod gridLevels, a 3-level gust factor
   // would meet value 0 only ever at its first level).
   int period = 1;
+  int calibrationRuns = 100;  // simulated runs of the design per bound and round (reportedCrossing)
   // The window the crossing is searched in: the range and half a range either side.
   double windowLow() const { return low - 0.5 * (high - low); }
   double windowHigh() const { return high + 0.5 * (high - low); }
@@ -53,13 +57,14 @@ Direction directionOf(const std::vector<TrialGroup>& trials);
 // The crossing as the design sees it: fitCrossing over its window in the fitted direction.
 Crossing estimateCrossing(const EdgeDesign& design, const std::vector<TrialGroup>& trials);
 
-// The crossing `edge` reports: estimateCrossing's, each closed bound's cutoff calibrated by the
-// parametric bootstrap of the whole design: `runs` runs of this design with as many trials,
-// simulated (from `seed`) at the best curve through that bound, each refitted; the cutoff is the
-// 0.95 quantile of their profile deviance at the bound, or χ²₁(0.95) if that is larger. The
-// design places its batches by the uncalibrated fit, a small fraction of this one's cost.
-constexpr int kCalibrationRuns = 100;
-Crossing reportedCrossing(const EdgeDesign& design, const std::vector<TrialGroup>& trials, std::uint64_t seed, int runs = kCalibrationRuns);
+// The crossing `edge` reports: estimateCrossing's with its deviance cutoff calibrated by the
+// parametric bootstrap of the whole design, the likelihood-ratio test of x* = each bound inverted
+// with its null distribution simulated (crossing.hpp): design.calibrationRuns runs of this design
+// with as many trials, simulated (from `seed`) at the best curve through the bound, each refitted;
+// the cutoff is the 0.95 quantile of their profile deviance at the bound, the larger of the two
+// bounds' and at least χ²₁(0.95), and both bounds move out to it; then once more at the bounds it
+// gives. The design places its batches by the uncalibrated fit, a small fraction of this one's cost.
+Crossing reportedCrossing(const EdgeDesign& design, const std::vector<TrialGroup>& trials, std::uint64_t seed);
 
 // The delta-method variance of the crossing x* estimated from trials at x (one entry a trial) when
 // the truth is the curve through (x*, level) with slope b: (M⁻¹)₀₀ / b², M the expected Fisher

@@ -99,28 +99,29 @@ TEST(EdgeDesign, IntervalsCoverTheTruth) {
 // through it, never below χ²₁(0.95), so it holds the uncalibrated interval; the same for the
 // same seed. On a steep smooth curve the design's runs put the deviance at a bound well past 3.84.
 TEST(EdgeDesign, TheReportedIntervalIsCalibratedByRunsOfTheDesign) {
-  const study::EdgeDesign d{0.0, 1.0, 0.9, 6};
+  study::EdgeDesign d{0.0, 1.0, 0.9, 6};
+  d.calibrationRuns = 40;  // fewer than edge's, to keep the test cheap: the properties hold for any
   const auto steep = [](double x) { return study::crossingCurve(0.9, 0.5, -60.0, x); };
   const std::vector<study::TrialGroup> trials = study::simulateTrials(d, 36, steep, 11);
   const study::Crossing c = study::estimateCrossing(d, trials);
   ASSERT_FALSE(c.lowOpen || c.highOpen);
-  const study::Crossing r = study::reportedCrossing(d, trials, 5, 40);
+  const study::Crossing r = study::reportedCrossing(d, trials, 5);
   EXPECT_EQ(r.estimate, c.estimate);
-  EXPECT_GE(r.cutoffLow, study::kChiSquare95);
-  EXPECT_GE(r.cutoffHigh, study::kChiSquare95);
-  EXPECT_GT(std::max(r.cutoffLow, r.cutoffHigh), 5.0);
+  EXPECT_GT(r.cutoffLow, 5.0);
+  EXPECT_EQ(r.cutoffHigh, r.cutoffLow) << "one cutoff, the larger bound's";
   EXPECT_LE(r.low, c.low);
   EXPECT_GE(r.high, c.high);
-  const study::Crossing again = study::reportedCrossing(d, trials, 5, 40);
+  const study::Crossing again = study::reportedCrossing(d, trials, 5);
   EXPECT_EQ(again.low, r.low);
   EXPECT_EQ(again.high, r.high);
-  EXPECT_NE(study::reportedCrossing(d, trials, 6, 40).cutoffLow, r.cutoffLow) << "drawn from the seed";
+  EXPECT_NE(study::reportedCrossing(d, trials, 6).cutoffLow, r.cutoffLow) << "drawn from the seed";
 }
 
 // A sharp limit stays a step, its reported interval holding the gap between the last success and
 // the first failure.
 TEST(EdgeDesign, TheReportedIntervalOfAStepHoldsTheGap) {
-  const study::EdgeDesign d{0.0, 1.0, 0.9, 6};
+  study::EdgeDesign d{0.0, 1.0, 0.9, 6};
+  d.calibrationRuns = 40;
   const std::vector<study::TrialGroup> trials = study::simulateTrials(d, 36, sharp, 3);
   double lastSuccess = -INFINITY, firstFailure = INFINITY;
   for (const study::TrialGroup& g : trials) {
@@ -128,7 +129,7 @@ TEST(EdgeDesign, TheReportedIntervalOfAStepHoldsTheGap) {
     if (g.successes < g.trials) firstFailure = std::min(firstFailure, g.x);
   }
   ASSERT_LT(lastSuccess, firstFailure);
-  const study::Crossing r = study::reportedCrossing(d, trials, 5, 40);
+  const study::Crossing r = study::reportedCrossing(d, trials, 5);
   EXPECT_TRUE(r.step);
   EXPECT_LE(r.low, lastSuccess);
   EXPECT_GE(r.high, firstFailure - 1e-5);

@@ -50,6 +50,14 @@ std::vector<std::string> withoutWallTime(std::vector<std::string> rows) {
   return rows;
 }
 
+// The plan, its reported intervals calibrated by 20 simulated runs per bound instead of 100: the
+// tests here check the run (stopping, threads, resume), not the calibration's precision.
+study::EdgePlan cheaplyCalibrated(const study::StudySpec& spec, const study::EdgeRequest& r) {
+  study::EdgePlan plan = study::planEdge(spec, r, test::sourceDir());
+  plan.design.calibrationRuns = 20;
+  return plan;
+}
+
 std::string errorOf(const study::StudySpec& spec, const study::EdgeRequest& r) {
   try {
     study::planEdge(spec, r, test::sourceDir());
@@ -105,7 +113,7 @@ TEST(Edge, AWidthStopsTheRunWhereItIsReached) {
   const study::StudySpec spec = edgeStudy("edge_width");
   study::EdgeRequest r = request(40);
   r.width = 0.05;
-  const study::EdgePlan plan = study::planEdge(spec, r, test::sourceDir());
+  const study::EdgePlan plan = cheaplyCalibrated(spec, r);
   const auto base = spec.file.parent_path();
   const study::EdgeResult whole = study::runEdge(plan, options(base / "whole", 2), test::sourceDir(), sharpTrial);
   ASSERT_TRUE(whole.widthReached);
@@ -129,7 +137,7 @@ TEST(Edge, AWidthStopsTheRunWhereItIsReached) {
 
 TEST(Edge, FindsAKnownThresholdTheSameForAnyThreadCount) {
   const study::StudySpec spec = edgeStudy("edge_threads");
-  const study::EdgePlan plan = study::planEdge(spec, request(16), test::sourceDir());
+  const study::EdgePlan plan = cheaplyCalibrated(spec, request(16));
   const auto base = spec.file.parent_path();
   const study::EdgeResult one = study::runEdge(plan, options(base / "one", 1), test::sourceDir(), sharpTrial);
   const study::EdgeResult two = study::runEdge(plan, options(base / "two", 3), test::sourceDir(), sharpTrial);
@@ -139,9 +147,11 @@ TEST(Edge, FindsAKnownThresholdTheSameForAnyThreadCount) {
   EXPECT_TRUE(one.crossing.step);
   EXPECT_LE(one.crossing.low, 0.8);
   EXPECT_GE(one.crossing.high, 0.8);
-  // The design's own (uncalibrated) interval narrows to about a sixth of the range; the reported
-  // one's calibrated cutoffs (≥ 3.84) widen it a little.
-  EXPECT_LT(one.crossing.width(), 0.7 / 5) << "four batches, half of each later one filling the gap, narrow a 0.7-wide range";
+  // The design's own (uncalibrated) interval: the reported one's calibrated cutoff widens it.
+  const study::Crossing uncalibrated = study::estimateCrossing(plan.design, one.trials);
+  EXPECT_LT(uncalibrated.width(), 0.7 / 6) << "four batches, half of each later one filling the gap, narrow a 0.7-wide range";
+  EXPECT_LE(one.crossing.low, uncalibrated.low);
+  EXPECT_GE(one.crossing.high, uncalibrated.high);
   EXPECT_EQ(one.direction, study::Direction::Falling);
   // Every batch after the first lies within the interval the batches before it left.
   for (std::size_t b = 1; b < one.batches.size(); ++b) {
@@ -154,7 +164,7 @@ TEST(Edge, FindsAKnownThresholdTheSameForAnyThreadCount) {
 
 TEST(Edge, ResumeReplaysTheDesignAndRefusesAnotherRun) {
   const study::StudySpec spec = edgeStudy("edge_resume");
-  const study::EdgePlan plan = study::planEdge(spec, request(12), test::sourceDir());
+  const study::EdgePlan plan = cheaplyCalibrated(spec, request(12));
   const auto base = spec.file.parent_path();
   study::runEdge(plan, options(base / "whole", 2), test::sourceDir(), sharpTrial);
   // An interruption after seven trials and part of the eighth's row.
@@ -171,6 +181,6 @@ TEST(Edge, ResumeReplaysTheDesignAndRefusesAnotherRun) {
   EXPECT_EQ(resumed.trials.size(), 12u);
   study::EdgeRequest other = request(12);
   other.level = 0.5;
-  EXPECT_THROW(study::runEdge(study::planEdge(spec, other, test::sourceDir()), options(base / "cut", 2, true), test::sourceDir(), sharpTrial),
+  EXPECT_THROW(study::runEdge(cheaplyCalibrated(spec, other), options(base / "cut", 2, true), test::sourceDir(), sharpTrial),
                core::InputError);
 }
