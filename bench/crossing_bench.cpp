@@ -33,6 +33,6 @@ static void CalibratedFit(benchmark::State& state) {
   const auto t = trials(static_cast<double>(state.range(0)), static_cast<int>(state.range(1)));
   for (auto _ : state) benchmark::DoNotOptimize(study::reportedCrossing(kDesign, t, 1));
 }
-BENCHMARK(CalibratedFit)->ArgsProduct({{6, 60}, {36, 72}})->ArgNames({"slope", "trials"})->Unit(benchmark::kMillisecond)->Iterations(5);
+BENCHMARK(CalibratedFit)->ArgsProduct({{6, 60}, {36, 72}})->ArgNames({"slope", "trials"})->Unit(benchmark::kMillisecond)->Iterations(2);
 
 BENCHMARK_MAIN();

@@ -9,6 +9,22 @@
 // between the last success and the first failure, and the profile likelihood then says just that
 // (the interval holds the gap, plus how far the evidence for "success ≥ level" reaches). Firth's
 // penalty would keep the slope finite and pull the crossing of a high level into the successes.
+//
+// The interval `edge` reports is this one with a calibrated cutoff instead of χ²₁(0.95) = 3.84
+// (edge_design.hpp, reportedCrossing). Its sequential design puts its trials where the interval so
+// far says the crossing is, and then the deviance at the true crossing is no χ²₁: simulated
+// (build/bench/edge_interval_coverage: logistic curves from gentle to steep, crossing mid-range
+// and near an end, 200 runs a row), the χ² interval held the true crossing 85.5% of the time at
+// 24–36 trials (80.5–96.5% by curve) and 92.3% at 72, where the same fit on a 6-level grid holds
+// the same curves 93–100% at 36. So each bound is tested as the parametric bootstrap of the
+// likelihood-ratio test does, its nuisance (the slope) at the estimate constrained to the null
+// (DiCiccio, Martin & Stern 2001; Lee & Young 2005), and with the data drawn as this design draws
+// them: runs of the design at the best curve through the bound, the 0.95 quantile of their
+// deviance at it the cutoff. Measured after, on the same curves at 24 and 36 trials (20 runs a row,
+// the bootstrap costing seconds a fit): 95.0% (304 of 320 runs, Wilson [92.0, 96.9]; the χ²
+// interval 85.3% on the same runs), each curve 85–100%, steps 80 of 80; the price is width, the
+// median 1.3–2.2 times the χ² one. The cutoff is never below 3.84, so the reported interval holds
+// this one, and a step's still holds the gap.
 #include <vector>
 
 #include "study/logistic.hpp"
