@@ -78,8 +78,9 @@ TEST(EdgeDesign, TheGridCyclesItsLevels) {
   EXPECT_EQ(study::placeBatch(d, {}, 15, std::vector<double>(6, 0.3)), (std::vector<double>{1.0, 1.0, 1.0, 0.0, 0.0, 0.0}));
 }
 
-// Coverage of the 95% interval over seeded simulated runs of 36 trials: a smooth curve and a
-// sharp limit. A sharp limit is covered every time (the interval holds the gap).
+// Coverage of the design's own 95% interval (χ²₁, uncalibrated: the one it places batches by) over
+// seeded simulated runs of 36 trials: a smooth curve and a sharp limit. A sharp limit is covered
+// every time (the interval holds the gap). The reported, calibrated interval holds this one.
 TEST(EdgeDesign, IntervalsCoverTheTruth) {
   const study::EdgeDesign d{0.0, 1.0, 0.9, 6};
   int smoothCovered = 0, sharpCovered = 0;
