@@ -6,6 +6,7 @@
 
 #include "core/random.hpp"
 #include "study/logistic.hpp"
+#include "study/statistics.hpp"
 
 namespace panelsim::study {
 namespace {
@@ -14,6 +15,7 @@ constexpr int kDensityPoints = 201;
 constexpr int kPriorPoints = 9;   // curves the variance is averaged over
 constexpr int kCandidates = 201;  // places in the range a trial may go
 constexpr int kComparisonRuns = 200;  // simulated runs per design and size in the comparison
+constexpr int kCalibrationRounds = 2;  // at the χ² bounds, then at the bounds that gives
 
 bool outcomesVary(const std::vector<TrialGroup>& trials) {
   int n = 0, k = 0;
@@ -61,6 +63,36 @@ Direction directionOf(const std::vector<TrialGroup>& trials) {
 
 Crossing estimateCrossing(const EdgeDesign& design, const std::vector<TrialGroup>& trials) {
   return fitCrossing(trials, design.level, directionOf(trials), design.windowLow(), design.windowHigh());
+}
+
+Crossing reportedCrossing(const EdgeDesign& design, const std::vector<TrialGroup>& trials, std::uint64_t seed) {
+  const Direction direction = directionOf(trials);
+  Crossing c = fitCrossing(trials, design.level, direction, design.windowLow(), design.windowHigh());
+  int n = 0;
+  for (const TrialGroup& g : trials) n += g.trials;
+  // The 0.95 quantile of the profile deviance at x* = at over runs of the design at the null's
+  // best curve (its slope at the constrained estimate).
+  const auto quantileAt = [&](double at, const std::string& name) {
+    const double slope = profileAt(trials, design.level, direction, at, design.windowLow(), design.windowHigh()).slope;
+    const auto truth = [&](double x) { return crossingCurve(design.level, at, slope, x); };
+    std::vector<double> deviance;
+    for (int run = 0; run < design.calibrationRuns; ++run) {
+      const std::vector<TrialGroup> drawn = simulateTrials(design, n, truth, core::streamSeed(seed, name + " " + std::to_string(run)));
+      const Direction d = directionOf(drawn);
+      deviance.push_back(2.0 * (bestLogLikelihood(drawn, design.level, d, design.windowLow(), design.windowHigh()) -
+                                profileAt(drawn, design.level, d, at, design.windowLow(), design.windowHigh()).logLikelihood));
+    }
+    return quantile(deviance, 0.95);
+  };
+  double cutoff = kChiSquare95;
+  for (int round = 0; round < kCalibrationRounds; ++round) {
+    const double before = cutoff;
+    if (!c.lowOpen) cutoff = std::max(cutoff, quantileAt(c.low, "edge calibration low " + std::to_string(round)));
+    if (!c.highOpen) cutoff = std::max(cutoff, quantileAt(c.high, "edge calibration high " + std::to_string(round)));
+    if (cutoff == before) break;
+    c = fitCrossing(trials, design.level, direction, design.windowLow(), design.windowHigh(), cutoff, cutoff);
+  }
+  return c;
 }
 
 namespace {
@@ -190,7 +222,7 @@ std::vector<double> placeBatch(const EdgeDesign& design, const std::vector<Trial
   return x;
 }
 
-Crossing simulateEdge(const EdgeDesign& design, int trials, const std::function<double(double)>& truth, std::uint64_t seed) {
+std::vector<TrialGroup> simulateTrials(const EdgeDesign& design, int trials, const std::function<double(double)>& truth, std::uint64_t seed) {
   core::RandomStream rng(seed, "edge simulation");
   std::vector<TrialGroup> done;  // trials at the same value in one group: the same likelihood, a cheaper fit
   for (int first = 0; first < trials; first += design.batch) {
@@ -206,7 +238,11 @@ Crossing simulateEdge(const EdgeDesign& design, int trials, const std::function<
       }
     }
   }
-  return estimateCrossing(design, done);
+  return done;
+}
+
+Crossing simulateEdge(const EdgeDesign& design, int trials, const std::function<double(double)>& truth, std::uint64_t seed) {
+  return estimateCrossing(design, simulateTrials(design, trials, truth, seed));
 }
 
 GridComparison compareWithGrid(const EdgeDesign& design, const Crossing& fitted, int trials, std::uint64_t seed) {
