@@ -43,9 +43,8 @@ TriangleMesh TriangleMesh::transformed(const core::Pose& M) const {
 namespace {
 // A file that starts with a Unicode byte-order mark: assimp 5.2 (Debian's 5.2.5) converts such a
 // text file in place before any importer parses it (BaseImporter::ConvertToUTF8, which the STL
-// importer runs on binary files too, and the OBJ importer on material libraries), and that
-// conversion writes and reads past its buffer (assimp#6027, #6780, #6877; fuzz_mesh corrupted the
-// heap with one). OBJ, MTL and STL files are ASCII or binary, so the marks are refused: the UTF-8
+// importer runs on binary files too), and that conversion writes and reads past its buffer (assimp#6027, #6780, #6877; fuzz_mesh corrupted the
+// heap with one). OBJ and STL files are ASCII or binary, so the marks are refused: the UTF-8
 // one, UTF-16's either way (which UTF-32's begin with too) and UTF-32 big-endian's.
 void refuseByteOrderMark(const std::filesystem::path& file) {
   unsigned char head[4] = {1, 1, 1, 1};
@@ -57,10 +56,9 @@ void refuseByteOrderMark(const std::filesystem::path& file) {
   }
 }
 
-// Every file assimp opens for a mesh (the mesh itself, an OBJ's material library) is measured
-// first: one over core::kMaxMeshBytes, or a device, is refused before assimp reads a byte of it,
-// and so is one with a byte-order mark. A missing material library stays assimp's business (it
-// loads the geometry without it).
+// Every file assimp opens for a mesh (an STL; an OBJ it reads from memory, withoutMaterialLibraries)
+// is measured first: one over core::kMaxMeshBytes, or a device, is refused before assimp reads a
+// byte of it, and so is one with a byte-order mark.
 class SizeLimitedIOSystem : public Assimp::DefaultIOSystem {
  public:
   Assimp::IOStream* Open(const char* file, const char* mode) override {
@@ -132,6 +130,32 @@ void checkObjPrimitives(const std::filesystem::path& file) {
   }
 }
 
+// A collision mesh needs no materials, and assimp 5.2's OBJ importer crashes on some `mtllib`
+// lines (a read past its buffer: "mtllib a /abcde://", found by fuzz_mesh), so assimp never sees
+// them: every line whose first word starts with `mtllib` (and the lines a trailing backslash
+// joins to it) becomes a comment, keeping the line numbers. assimp reads the OBJ from memory then,
+// and so opens no other file for it.
+std::string withoutMaterialLibraries(std::string text) {
+  std::size_t start = 0;
+  bool joined = false;  // this line goes on a material library line
+  while (start < text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    std::size_t end_of_text = end;
+    if (end_of_text > start && text[end_of_text - 1] == '\r') --end_of_text;
+    std::size_t word = start;
+    while (word < end_of_text && (text[word] == ' ' || text[word] == '\t')) ++word;
+    const bool mtllib = joined || text.compare(word, 6, "mtllib") == 0;
+    if (mtllib) {
+      joined = end_of_text > start && text[end_of_text - 1] == '\\';
+      std::fill(text.begin() + static_cast<std::ptrdiff_t>(start), text.begin() + static_cast<std::ptrdiff_t>(end_of_text), ' ');
+      if (end_of_text > start) text[start] = '#';
+    }
+    start = end + 1;
+  }
+  return text;
+}
+
 }  // namespace
 
 TriangleMesh loadMesh(const MeshRef& ref) {
@@ -144,14 +168,21 @@ TriangleMesh loadMesh(const MeshRef& ref) {
   if (extension != ".obj" && extension != ".stl") {
     throw core::InputError({name, 0}, "", "unsupported mesh format '" + extension + "' (panelsim reads OBJ and STL)");
   }
-  if (extension == ".obj") checkObjPrimitives(ref.file);
   Assimp::Importer importer;
   auto* io = new SizeLimitedIOSystem;
   importer.SetIOHandler(io);  // the importer owns it
   // Keep the file's vertices as they are (no smoothing, no merging across materials): the mesh is
   // geometry for collisions, not for rendering. Validation rejects indices past the vertices.
-  const aiScene* scene = importer.ReadFile(name, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType |
-                                                     aiProcess_ValidateDataStructure);
+  const unsigned steps = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType | aiProcess_ValidateDataStructure;
+  const aiScene* scene = nullptr;
+  if (extension == ".obj") {
+    checkObjPrimitives(ref.file);
+    refuseByteOrderMark(ref.file);
+    const std::string text = withoutMaterialLibraries(core::readInputFile(ref.file, core::kMaxMeshBytes, "a mesh file"));
+    scene = importer.ReadFileFromMemory(text.data(), text.size(), steps, "obj");
+  } else {
+    scene = importer.ReadFile(name, steps);
+  }
   if (!io->refused.empty()) throw core::InputError(io->refused);
   if (!scene || !scene->mRootNode) throw core::InputError({name, 0}, "", std::string("assimp cannot load it: ") + importer.GetErrorString());
   std::size_t triangles = 0;

@@ -67,11 +67,11 @@ TEST(Mesh, FilesPastTheLimitsAreRefusedBeforeTheyAreRead) {
   std::ofstream(huge) << "solid huge\n";
   std::filesystem::resize_file(huge, 2ull << 30);
   EXPECT_EQ(message(huge), huge.string() + ": is 2 GiB, more than the 64 MiB a mesh file may have");
-  // So is a material library an OBJ names.
+  // A material library an OBJ names is not read at all (withoutMaterialLibraries).
   std::ofstream(dir / "huge.mtl") << "newmtl a\n";
   std::filesystem::resize_file(dir / "huge.mtl", 2ull << 30);
   std::ofstream(dir / "with_mtl.obj") << "mtllib huge.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
-  EXPECT_EQ(message(dir / "with_mtl.obj"), (dir / "huge.mtl").string() + ": is 2 GiB, more than the 64 MiB a mesh file may have");
+  EXPECT_EQ(model::loadMesh({dir / "with_mtl.obj"}).triangles.size(), 1u);
   std::filesystem::remove_all(dir);
 }
 
@@ -88,16 +88,25 @@ TEST(Mesh, AFileWithAByteOrderMarkIsRefusedBeforeAssimpConvertsIt) {
     const auto stl = dir / (name + ".stl");
     std::ofstream(stl, std::ios::binary) << mark << tail;
     EXPECT_EQ(message(stl), stl.string() + why) << name;
-    // An OBJ's material library is read the same way.
-    const auto mtl = dir / (name + ".mtl");
-    std::ofstream(mtl, std::ios::binary) << mark << "newmtl a\nKd 1 1 1\n";
     const auto obj = dir / (name + ".obj");
-    std::ofstream(obj) << "mtllib " << name << ".mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
-    EXPECT_EQ(message(obj), mtl.string() + why) << name;
+    std::ofstream(obj, std::ios::binary) << mark << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    EXPECT_EQ(message(obj), obj.string() + why) << name;
   }
   // The same STL without a mark loads.
   std::ofstream(dir / "plain.stl") << tail;
   EXPECT_EQ(model::loadMesh({dir / "plain.stl"}).triangles.size(), 1u);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Mesh, AnObjsMaterialLibrariesAreNeverGivenToAssimp) {
+  // assimp 5.2 reads past its buffer on this line (fuzz_mesh): the line is a comment for it now,
+  // and so are the lines a backslash joins to a material library's (not a face to count or build).
+  const auto dir = std::filesystem::temp_directory_path() / "panelsim_mesh_mtllib";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "crash.obj") << "mtllib a /abcde://";
+  EXPECT_NE(message(dir / "crash.obj").find("assimp cannot load it"), std::string::npos) << message(dir / "crash.obj");
+  std::ofstream(dir / "joined.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\n  mtllib a.mtl \\\nf 1 2 3\nf 1 3 2\r\nmtllib\tb /x://\n";
+  EXPECT_EQ(model::loadMesh({dir / "joined.obj"}).triangles.size(), 1u);
   std::filesystem::remove_all(dir);
 }
 
