@@ -43,9 +43,11 @@ TriangleMesh TriangleMesh::transformed(const core::Pose& M) const {
 namespace {
 // A file that starts with a Unicode byte-order mark: assimp 5.2 (Debian's 5.2.5) converts such a
 // text file in place before any importer parses it (BaseImporter::ConvertToUTF8, which the STL
-// importer runs on binary files too), and that conversion writes and reads past its buffer (assimp#6027, #6780, #6877; fuzz_mesh corrupted the
-// heap with one). OBJ and STL files are ASCII or binary, so the marks are refused: the UTF-8
-// one, UTF-16's either way (which UTF-32's begin with too) and UTF-32 big-endian's.
+// importer runs on binary files too), and that conversion writes and reads past its buffer, as
+// reported upstream (assimp#6027, #6780, #6877). A precaution, not a fuzzing finding: the
+// fuzz_mesh crash first put down to it was the one withoutMaterialLibraries avoids. OBJ and STL
+// files are ASCII or binary, so the marks are refused: the UTF-8 one, UTF-16's either way (which
+// UTF-32's begin with too) and UTF-32 big-endian's.
 void refuseByteOrderMark(const std::filesystem::path& file) {
   unsigned char head[4] = {1, 1, 1, 1};
   std::ifstream(file, std::ios::binary).read(reinterpret_cast<char*>(head), sizeof head);
