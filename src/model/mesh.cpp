@@ -133,27 +133,29 @@ void checkObjPrimitives(const std::filesystem::path& file) {
 }
 
 // A collision mesh needs no materials, and assimp 5.2's OBJ importer crashes on some `mtllib`
-// lines (a read past its buffer: "mtllib a /abcde://", found by fuzz_mesh), so assimp never sees
-// them: every line whose first word starts with `mtllib` (and the lines a trailing backslash
-// joins to it) becomes a comment, keeping the line numbers. assimp reads the OBJ from memory then,
-// and so opens no other file for it.
+// lines (a read past its buffer on "mtllib a /abcde://", a write through a bad pointer on one after
+// NUL bytes mid-line, which its parser takes for a line's start; both found by fuzz_mesh), so
+// assimp never sees the keyword: from every `mtllib`, wherever it stands, to the end of its line
+// (and over the lines a trailing backslash joins to it) the text becomes a comment, keeping the
+// line numbers. assimp reads the OBJ from memory then, and so opens no other file for it.
 std::string withoutMaterialLibraries(std::string text) {
-  std::size_t start = 0;
-  bool joined = false;  // this line goes on a material library line
-  while (start < text.size()) {
-    std::size_t end = text.find('\n', start);
-    if (end == std::string::npos) end = text.size();
-    std::size_t end_of_text = end;
-    if (end_of_text > start && text[end_of_text - 1] == '\r') --end_of_text;
-    std::size_t word = start;
-    while (word < end_of_text && (text[word] == ' ' || text[word] == '\t')) ++word;
-    const bool mtllib = joined || text.compare(word, 6, "mtllib") == 0;
-    if (mtllib) {
-      joined = end_of_text > start && text[end_of_text - 1] == '\\';
-      std::fill(text.begin() + static_cast<std::ptrdiff_t>(start), text.begin() + static_cast<std::ptrdiff_t>(end_of_text), ' ');
-      if (end_of_text > start) text[start] = '#';
+  const std::string keyword = "mtllib";
+  for (std::size_t at = text.find(keyword); at != std::string::npos; at = text.find(keyword, at)) {
+    text[at] = '#';
+    std::size_t end = at;
+    for (;;) {  // blank to the end of the line, and on while a backslash joins the next one
+      const std::size_t newline = text.find('\n', end);
+      const std::size_t stop = newline == std::string::npos ? text.size() : newline;
+      std::size_t last = stop;
+      if (last > end && text[last - 1] == '\r') --last;
+      const bool joined = last > end + 1 && text[last - 1] == '\\';
+      std::fill(text.begin() + static_cast<std::ptrdiff_t>(end + 1), text.begin() + static_cast<std::ptrdiff_t>(last), ' ');
+      if (!joined || newline == std::string::npos) break;
+      end = newline + 1;
+      if (end >= text.size()) break;
+      text[end] = '#';
     }
-    start = end + 1;
+    at += 1;
   }
   return text;
 }

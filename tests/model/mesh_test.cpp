@@ -99,12 +99,14 @@ TEST(Mesh, AFileWithAByteOrderMarkIsRefusedBeforeAssimpConvertsIt) {
 }
 
 TEST(Mesh, AnObjsMaterialLibrariesAreNeverGivenToAssimp) {
-  // assimp 5.2 reads past its buffer on this line (fuzz_mesh): the line is a comment for it now,
-  // and so are the lines a backslash joins to a material library's (not a face to count or build).
+  // assimp 5.2 crashes on these two (fuzz_mesh): from the keyword on the line is a comment for it
+  // now, and so are the lines a backslash joins to a material library's (not a face to build).
   const auto dir = std::filesystem::temp_directory_path() / "panelsim_mesh_mtllib";
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "crash.obj") << "mtllib a /abcde://";
   EXPECT_NE(message(dir / "crash.obj").find("assimp cannot load it"), std::string::npos) << message(dir / "crash.obj");
+  std::ofstream(dir / "nul.obj", std::ios::binary) << "map_Psb st24-ve/\n" << std::string("q\0\0\0mtllib stev", 15);
+  EXPECT_NE(message(dir / "nul.obj").find("assimp cannot load it"), std::string::npos) << message(dir / "nul.obj");
   std::ofstream(dir / "joined.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\n  mtllib a.mtl \\\nf 1 2 3\nf 1 3 2\r\nmtllib\tb /x://\n";
   EXPECT_EQ(model::loadMesh({dir / "joined.obj"}).triangles.size(), 1u);
   std::filesystem::remove_all(dir);
