@@ -4,6 +4,7 @@
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/geometric/PathSimplifier.h>
 
+#include <atomic>
 #include <chrono>
 #include <limits>
 
@@ -86,7 +87,7 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSpec& planner, cons
     // The first solution ends the run three ways, since planners differ in what they look at: an
     // objective that any path satisfies (the anytime planners' own stop: RRTstar, BITstar, ...),
     // an intermediate solution reported, or a solution in the problem definition.
-    auto firstFound = std::make_shared<bool>(false);
+    auto firstFound = std::make_shared<std::atomic<bool>>(false);  // PRM reports from its own threads
     if (options.untilFirstSolution) {
       auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(setup->getSpaceInformation());
       objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
@@ -102,7 +103,7 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSpec& planner, cons
                        ? ob::plannerOrTerminationCondition(
                              timed, ob::plannerOrTerminationCondition(
                                         ob::exactSolnPlannerTerminationCondition(setup->getProblemDefinition()),
-                                        ob::PlannerTerminationCondition([firstFound] { return *firstFound; })))
+                                        ob::PlannerTerminationCondition([firstFound] { return firstFound->load(); })))
                        : timed);
     } catch (const std::exception& e) {
       // OMPL reports a planner that cannot work on the problem by throwing: a result, not a crash.
