@@ -10,6 +10,7 @@
 #include <fstream>
 #include <functional>
 #include <initializer_list>
+#include <vector>
 
 #include "core/error.hpp"
 #include "core/input_file.hpp"
@@ -140,7 +141,19 @@ void checkObjPrimitives(const std::filesystem::path& file) {
 // line numbers. assimp reads the OBJ from memory then, and so opens no other file for it.
 std::string withoutMaterialLibraries(std::string text) {
   const std::string keyword = "mtllib";
-  for (std::size_t at = text.find(keyword); at != std::string::npos; at = text.find(keyword, at)) {
+  // The text as assimp's parser reads it, with its line continuations (a backslash before a line's
+  // end) taken out, so that a keyword split across them ("mtlli\\", "b ...") is found too.
+  std::string joinedText;
+  std::vector<std::size_t> original;  // where each of joinedText's characters is in text
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '\\' && i + 1 < text.size() && text[i + 1] == '\n') { ++i; continue; }
+    if (text[i] == '\\' && i + 2 < text.size() && text[i + 1] == '\r' && text[i + 2] == '\n') { i += 2; continue; }
+    joinedText.push_back(text[i]);
+    original.push_back(i);
+  }
+  for (std::size_t hit = joinedText.find(keyword); hit != std::string::npos; hit = joinedText.find(keyword, hit + 1)) {
+    const std::size_t at = original[hit];
+    if (text[at] == '#') continue;  // blanked already, as part of an earlier hit's line
     text[at] = '#';
     std::size_t end = at;
     for (;;) {  // blank to the end of the line, and on while a backslash joins the next one
@@ -155,7 +168,6 @@ std::string withoutMaterialLibraries(std::string text) {
       if (end >= text.size()) break;
       text[end] = '#';
     }
-    at += 1;
   }
   return text;
 }

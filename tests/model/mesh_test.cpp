@@ -107,6 +107,8 @@ TEST(Mesh, AnObjsMaterialLibrariesAreNeverGivenToAssimp) {
   EXPECT_NE(message(dir / "crash.obj").find("assimp cannot load it"), std::string::npos) << message(dir / "crash.obj");
   std::ofstream(dir / "nul.obj", std::ios::binary) << "map_Psb st24-ve/\n" << std::string("q\0\0\0mtllib stev", 15);
   EXPECT_NE(message(dir / "nul.obj").find("assimp cannot load it"), std::string::npos) << message(dir / "nul.obj");
+  std::ofstream(dir / "split.obj", std::ios::binary) << "mtlli\\\n" << std::string("b iJ\0norm\0\0liitlf", 18);
+  EXPECT_NE(message(dir / "split.obj").find("assimp cannot load it"), std::string::npos) << message(dir / "split.obj");
   std::ofstream(dir / "joined.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\n  mtllib a.mtl \\\nf 1 2 3\nf 1 3 2\r\nmtllib\tb /x://\n";
   EXPECT_EQ(model::loadMesh({dir / "joined.obj"}).triangles.size(), 1u);
   std::filesystem::remove_all(dir);
