@@ -151,23 +151,11 @@ std::string withoutMaterialLibraries(std::string text) {
     joinedText.push_back(text[i]);
     original.push_back(i);
   }
+  // From the keyword to its logical line's end: the backslashes and line ends that join it stay, so
+  // assimp joins blank lines onto a comment.
   for (std::size_t hit = joinedText.find(keyword); hit != std::string::npos; hit = joinedText.find(keyword, hit + 1)) {
-    const std::size_t at = original[hit];
-    if (text[at] == '#') continue;  // blanked already, as part of an earlier hit's line
-    text[at] = '#';
-    std::size_t end = at;
-    for (;;) {  // blank to the end of the line, and on while a backslash joins the next one
-      const std::size_t newline = text.find('\n', end);
-      const std::size_t stop = newline == std::string::npos ? text.size() : newline;
-      std::size_t last = stop;
-      if (last > end && text[last - 1] == '\r') --last;
-      const bool joined = last > end + 1 && text[last - 1] == '\\';
-      std::fill(text.begin() + static_cast<std::ptrdiff_t>(end + 1), text.begin() + static_cast<std::ptrdiff_t>(last), ' ');
-      if (!joined || newline == std::string::npos) break;
-      end = newline + 1;
-      if (end >= text.size()) break;
-      text[end] = '#';
-    }
+    text[original[hit]] = '#';
+    for (std::size_t k = hit + 1; k < joinedText.size() && joinedText[k] != '\n'; ++k) text[original[k]] = ' ';
   }
   return text;
 }
