@@ -5,11 +5,13 @@
 # (one trial at a distance tells its outcome), then `edge` runs REPS times with study seeds
 # 1..REPS, and the script counts how often the interval holds the threshold.
 #   bench/edge_coverage.sh [REPS] [TRIALS]     (defaults 40 and 24; THREADS, PANELSIM as usual)
+#   FIRST=K bench/edge_coverage.sh REPS        seeds K..REPS only (to finish a run in parts)
 # Not a timed test: it prints the coverage and the interval widths.
 set -eu
 root=$(cd "$(dirname "$0")/.." && pwd)
 panelsim=${PANELSIM:-$root/build/panelsim}
 reps=${1:-40}
+first=${FIRST:-1}
 trials=${2:-24}
 work=${WORK:-/tmp/panelsim_edge_coverage}
 study=$root/tests/data/reach/study.yaml
@@ -29,7 +31,7 @@ done
 threshold=$(awk "BEGIN { printf \"%.7f\", ($lo + $hi) / 2 }")
 printf 'threshold by bisection: %.5f m (last success %.5f, first failure %.5f)\n' "$threshold" "$lo" "$hi"
 
-for seed in $(seq 1 "$reps"); do
+for seed in $(seq "$first" "$reps"); do
   out=$work/seed-$seed
   rm -rf "$out"
   "$panelsim" edge "$study" --factor panel.pose.xyz.0 --success 0.9 --trials "$trials" --seed "$seed" --out "$out" \
@@ -44,4 +46,4 @@ print("%s %.5f [%s, %s] width %s" % ("in " if inside else "OUT", c["estimate"], 
 PY
 done 2>&1 | tee "$work/runs.txt"
 covered=$(grep -c '^in ' "$work/runs.txt" || true)
-echo "covered $covered of $reps (target: at least 95%)"
+echo "covered $covered of $((reps - first + 1)) (target: at least 95%)"

@@ -18,6 +18,7 @@ bool approach(model::Task task, ProcedureContext& c) {
     request.bMo = x.believedObject();
     request.seed = c.seed;
     request.planner = spec.planner;
+    request.checkBudget = static_cast<std::uint64_t>(spec.planningChecks);
     request.timeLimit = spec.planningTime;
     const planning::PlanResult plan = planning::planApproach(c.collisions, request);
     if (!x.recordInstant("plan_approach", plan.solved(), plan.solved() ? "" : planning::planStatusName(plan.status) + std::string(": ") + plan.message)) {

@@ -258,6 +258,7 @@ const KeyTable<ControllerSpec>& controllerKeys() {
       {"gripper_settle_time", &C::gripperSettleTime, kPositive},
       {"gripper_timeout", &C::gripperTimeout, kPositive},
       {"preferred_posture", &C::preferredPosture, kAny},
+      {"planning_checks", &C::planningChecks, Bound::range(1.0, 2e9)},
       {"planning_time", &C::planningTime, kPositive},
       {"wrist_velocity", &C::wristVelocity, kPositive},
       {"right_limit", &C::rightLimit, kAny},

@@ -370,7 +370,11 @@ struct ControllerSpec {
   bool relocateSocket = true;
   ApproachMode approach = ApproachMode::Planned;
   std::string planner = "RRTConnect";  // for planned approaches (planners/default.yaml names)
-  double planningTime = 1.0;           // s of planning per approach
+  // What ends a planned approach's planning: a budget of collision checks, the same work on any
+  // machine (a wall-clock limit would make a trial's path depend on the machine's load), and a
+  // wall-clock guard against a planner that never stops.
+  int planningChecks = 500000;
+  double planningTime = 60.0;  // s
   // Valve turning (UJI's grasping code).
   ValveStopMode valveStop = ValveStopMode::Current;
   double wristVelocity = 0.7;     // rad/s

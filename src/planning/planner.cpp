@@ -97,14 +97,16 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSpec& planner, cons
     }
     setup->setup();
     auto start = std::chrono::steady_clock::now();
+    const auto overBudget = [&scene, checksBefore, budget = options.checkBudget] { return budget > 0 && scene.checks() - checksBefore >= budget; };
     try {
-      const ob::PlannerTerminationCondition timed = ob::timedPlannerTerminationCondition(options.timeLimit);
-      setup->solve(options.untilFirstSolution
-                       ? ob::plannerOrTerminationCondition(
-                             timed, ob::plannerOrTerminationCondition(
-                                        ob::exactSolnPlannerTerminationCondition(setup->getProblemDefinition()),
-                                        ob::PlannerTerminationCondition([firstFound] { return firstFound->load(); })))
-                       : timed);
+      ob::PlannerTerminationCondition stop = ob::plannerOrTerminationCondition(ob::timedPlannerTerminationCondition(options.timeLimit),
+                                                                               ob::PlannerTerminationCondition(overBudget));
+      if (options.untilFirstSolution) {
+        stop = ob::plannerOrTerminationCondition(
+            stop, ob::plannerOrTerminationCondition(ob::exactSolnPlannerTerminationCondition(setup->getProblemDefinition()),
+                                                    ob::PlannerTerminationCondition([firstFound] { return firstFound->load(); })));
+      }
+      setup->solve(stop);
     } catch (const std::exception& e) {
       // OMPL reports a planner that cannot work on the problem by throwing: a result, not a crash.
       r.status = PlanStatus::NotFound;
@@ -114,7 +116,8 @@ PlanResult plan(const PlanningProblem& problem, const PlannerSpec& planner, cons
     r.planSeconds = secondsSince(start);
     if (!setup->haveExactSolutionPath()) {
       r.status = PlanStatus::NotFound;
-      r.message = "no path found by " + planner.label + " within " + core::formatNumber(options.timeLimit) + " s";
+      r.message = overBudget() ? "no path found by " + planner.label + " within " + std::to_string(options.checkBudget) + " collision checks"
+                               : "no path found by " + planner.label + " within " + core::formatNumber(options.timeLimit) + " s (wall clock)";
       return r;
     }
     ompl::geometric::PathGeometric& path = setup->getSolutionPath();
@@ -157,6 +160,7 @@ PlanResult planApproach(const std::shared_ptr<const CollisionModel>& model, cons
   }
   PlanOptions options;
   options.timeLimit = request.timeLimit;
+  options.checkBudget = request.checkBudget;
   options.seed = request.seed;
   return plan(*approach.problem, plannerOfType(request.planner), options);
 }

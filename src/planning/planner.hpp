@@ -39,6 +39,10 @@ struct PlanOptions {
   // otherwise improves its path until timeLimit. With it a generous timeLimit is only a guard
   // against a planner that never finds one: what a test on a loaded or instrumented machine needs.
   bool untilFirstSolution = false;
+  // A budget of collision checks (0: none) that ends the planning too: the same work on any
+  // machine, so the same seed gives the same path however loaded the machine is, also for an
+  // anytime planner, which then refines its path until the budget rather than until timeLimit.
+  std::uint64_t checkBudget = 0;
   std::uint64_t seed = 1;
   bool simplify = true;
   bool verify = true;            // the continuous check of the final path
@@ -69,7 +73,8 @@ struct ApproachRequest {
   core::Pose bMo = core::Pose::Identity();  // the task object, as the robot estimates it (bMc · cMo)
   std::uint64_t seed = 1;    // the trial's seed
   std::string planner = "RRTConnect";
-  double timeLimit = 1.0;    // s
+  std::uint64_t checkBudget = 500000;  // collision checks: what ends the planning (PlanOptions)
+  double timeLimit = 60.0;   // s, wall clock: a guard only (a plan it ends is not reproducible)
 };
 
 // Places the environment from bMo (ScenePose::fromObjectEstimate), makes the approach problem and

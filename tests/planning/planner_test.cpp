@@ -144,6 +144,38 @@ TEST(Planner, ApproachesPlanOnTheBelievedObjectPose) {
   EXPECT_EQ(planning::planApproach(test::tankModel(), folded).status, planning::PlanStatus::InvalidStart);
 }
 
+TEST(Planner, AnApproachEndsAtItsCheckBudgetSoEveryMachinePlansTheSamePath) {
+  // A trial's approach is ended by a number of collision checks, not by the wall clock: an anytime
+  // planner (which would refine its path for as long as it is let) plans the same path twice
+  // whatever the machine's load, having used its whole budget. The guard is generous (120 s).
+  const auto& w = test::tankModel()->robot();
+  planning::ApproachRequest request;
+  request.task = model::Task::Valve;
+  request.start = w.initialArmPosture(model::Task::Valve);
+  request.bMo = w.bMo(model::Task::Valve);
+  request.planner = "RRTstar";
+  request.checkBudget = 20000;
+  request.timeLimit = 120.0;
+  const auto a = planning::planApproach(test::tankModel(), request);
+  ASSERT_TRUE(a.solved()) << a.message;
+  EXPECT_GE(a.stateChecks, request.checkBudget);
+  const auto b = planning::planApproach(test::tankModel(), request);
+  EXPECT_TRUE(samePath(a, b));
+  EXPECT_EQ(a.stateChecks, b.stateChecks);
+
+  // Around the bar, a budget too small to find the detour says what ended the search.
+  const auto& o = obstacleModel()->robot();
+  planning::ApproachRequest blocked;
+  blocked.task = model::Task::Valve;
+  blocked.start = o.initialArmPosture(model::Task::Valve);
+  blocked.bMo = o.bMo(model::Task::Valve);
+  blocked.checkBudget = 5;
+  blocked.timeLimit = 120.0;
+  const auto none = planning::planApproach(obstacleModel(), blocked);
+  EXPECT_EQ(none.status, planning::PlanStatus::NotFound);
+  EXPECT_NE(none.message.find("no path found by RRTConnect within 5 collision checks"), std::string::npos) << none.message;
+}
+
 TEST(Planner, LaterWaypointsStartWhereThePreviousLegEnded) {
   const planning::Scene scene = test::tankScene();
   const auto& w = scene.model().robot();
