@@ -74,9 +74,9 @@ TEST(Validate, RulesBetweenKeysHoldForASpec) {
   expect([](model::WorldSpec& w) { w.panel.valve.stemInertia = 1e-6; },
          "panel.valve.stem_inertia: the valve's stem_inertia must be at least viscous_friction / rates.physics_hz (0.0003 kg·m²) for the "
          "step to resolve it");
-  expect([](model::WorldSpec& w) { w.panel.obstacles = {{"bar", {}, {}}, {"bar", {}, {}}}; },
+  expect([](model::WorldSpec& w) { w.panel.obstacles = {{"bar", {}, {}, {}}, {"bar", {}, {}, {}}}; },
          "panel.obstacles.1.name: 'bar' is used by an earlier obstacle");
-  expect([](model::WorldSpec& w) { w.panel.obstacles = {{"vehicle", {}, {}}}; },
+  expect([](model::WorldSpec& w) { w.panel.obstacles = {{"vehicle", {}, {}, {}}}; },
          "panel.obstacles.0.name: 'vehicle' names a built-in body; choose another");
   expect([](model::WorldSpec& w) { w.current.gmHeading.mean = 2e9; }, "current.gauss_markov.heading.mean: must lie within [min, max]");
   // A speed's min below 0 counts as 0 (compiling raises it), for a spec as for a file.
