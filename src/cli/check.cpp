@@ -20,7 +20,7 @@ namespace {
 struct CheckArgs {
   std::string world, junit, planner = "RRTConnect", grasp;
   std::vector<std::string> trajectories;
-  double time = 1.0;
+  PlanLimits limits;
   std::uint64_t seed = 1;
 };
 
@@ -69,7 +69,7 @@ Item approach(const planning::Scene& scene, model::Task task, const planning::Pl
     } else {
       planning::PlanOptions options;
       options.seed = args.seed;
-      options.timeLimit = args.time;
+      applyPlanLimits(args.limits, w.controller, options);
       r = planning::plan(*problem.problem, planner, options);
       if (!r.solved()) failure = problem.problem->name + ": " + planning::planStatusName(r.status) + ": " + r.message;
     }
@@ -178,7 +178,7 @@ void addCheckCommand(CLI::App& app) {
       ->check(CLI::IsMember({"valve", "hotstab"}));
   cmd->add_option("--junit", args->junit, "Write a JUnit XML report, one testcase per checked item");
   cmd->add_option("--planner", args->planner, "Planner of the approaches (default RRTConnect)");
-  cmd->add_option("--time", args->time, "Planning time limit per approach leg, s (default 1)")->check(CLI::PositiveNumber);
+  addPlanLimitOptions(cmd, args->limits);
   addSeedOption(cmd, args->seed, "Seed of the approach planning (default 1)");
   cmd->callback([args] { run(*args); });
 }

@@ -43,19 +43,23 @@ std::vector<model::Task> tasksOf(const std::string& task) {
   return tasks;
 }
 
-CLI::Option* addSeedOption(CLI::App* command, std::uint64_t& seed, const std::string& description) {
-  const CLI::Validator wholeNumber(
-      [](std::string& text) -> std::string {
+CLI::Validator wholeNumber(std::uint64_t least) {
+  return CLI::Validator(
+      [least](std::string& text) -> std::string {
         std::uint64_t value = 0;
         const char* end = text.data() + text.size();
         const auto [stop, error] = std::from_chars(text.data(), end, value);
-        if (text.empty() || error != std::errc() || stop != end) {
-          return "must be a whole number from 0 to " + std::to_string(std::numeric_limits<std::uint64_t>::max()) + ", got '" + text + "'";
+        if (text.empty() || error != std::errc() || stop != end || value < least) {
+          return "must be a whole number from " + std::to_string(least) + " to " + std::to_string(std::numeric_limits<std::uint64_t>::max()) +
+                 ", got '" + text + "'";
         }
         return "";
       },
-      "", "seed");
-  return command->add_option("--seed", seed, description)->check(wholeNumber);
+      "", "whole number");
+}
+
+CLI::Option* addSeedOption(CLI::App* command, std::uint64_t& seed, const std::string& description) {
+  return command->add_option("--seed", seed, description)->check(wholeNumber(0));
 }
 
 }  // namespace panelsim::cli

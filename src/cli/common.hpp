@@ -35,8 +35,11 @@ CLI::Option* addFlowOption(CLI::App* command, std::string& flow);
 // A --task value (valve, hotstab or both) as the tasks it runs, the valve first.
 std::vector<model::Task> tasksOf(const std::string& task);
 
-// `--seed N`: a whole number from 0 to 2^64 − 1, written in decimal. Anything else is bad input
-// (CLI11 on its own turns "-1" into 2^64 − 1, clamps numbers past the range and reads "" as 0).
+// A whole number from `least` to 2^64 − 1, written in decimal. Anything else is bad input (CLI11 on
+// its own turns "-1" into 2^64 − 1, clamps numbers past the range and reads "" as 0).
+CLI::Validator wholeNumber(std::uint64_t least);
+
+// `--seed N`: wholeNumber(0).
 CLI::Option* addSeedOption(CLI::App* command, std::uint64_t& seed, const std::string& description);
 
 // The trial of `study` and `edge`: one intervention, as `panelsim run` does it.

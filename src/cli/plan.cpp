@@ -15,7 +15,7 @@ namespace {
 struct PlanArgs {
   std::string world, task, waypoint, planner = "RRTConnect", out;
   std::string planners;
-  double time = 1.0;
+  PlanLimits limits;
   std::uint64_t seed = 1;
 };
 
@@ -48,11 +48,11 @@ void run(const PlanArgs& args) {
   std::printf("world: %s; %s (goal region: %zu IK solution%s, jaw %.3f rad)\n", world->name.c_str(), problem.name.c_str(),
               problem.goals.size(), problem.goals.size() == 1 ? "" : "s", problem.jaw);
   planning::PlanOptions options;
-  options.timeLimit = args.time;
+  applyPlanLimits(args.limits, world->controller, options);
   options.seed = args.seed;
   const planning::PlanResult r = planning::plan(problem, planner, options);
-  std::printf("planner %s (seed %llu, at most %.3g s): %s", planner.label.c_str(), static_cast<unsigned long long>(args.seed), args.time,
-              planning::planStatusName(r.status));
+  std::printf("planner %s (seed %llu, at most %llu collision checks or %.3g s): %s", planner.label.c_str(), static_cast<unsigned long long>(args.seed),
+              static_cast<unsigned long long>(options.checkBudget), options.timeLimit, planning::planStatusName(r.status));
   if (r.path.empty()) {
     std::printf(": %s\n", r.message.c_str());
     throw ExitStatus{1};
@@ -92,7 +92,7 @@ void addPlanCommand(CLI::App& app) {
   cmd->add_option("--waypoint", args->waypoint, "A waypoint of the task (pre_manipulation, manipulation, ...)")->required();
   cmd->add_option("--planner", args->planner, "A label of the planner set or an OMPL planner name (default RRTConnect)");
   cmd->add_option("--planners", args->planners, "The planner set to look labels up in (default planners/default.yaml)");
-  cmd->add_option("--time", args->time, "Planning time limit in seconds (default 1)")->check(CLI::PositiveNumber);
+  addPlanLimitOptions(cmd, args->limits);
   addSeedOption(cmd, args->seed, "Seed of the planner's random numbers (default 1)");
   cmd->add_option("--out", args->out, "Write the path to this CSV file (time and one column per joint)");
   cmd->callback([args] { run(*args); });

@@ -44,6 +44,24 @@ TEST(Plan, BadArgumentsAreBadInput) {
   EXPECT_EQ(runPanelsim("plan --task door --waypoint manipulation").status, 2);
 }
 
+TEST(Plan, ABudgetOfCollisionChecksEndsThePlanningAndIsAWholeNumber) {
+  // Around the bar the detour takes more than 5 checks: the budget ends the search, and says so.
+  const std::string args = "plan " + std::string(PANELSIM_SOURCE_DIR) + "/worlds/tank_obstacle.yaml --task valve --waypoint pre_manipulation";
+  RunResult r = runPanelsim(args + " --checks 5");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("at most 5 collision checks or 60 s"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("no path found by RRTConnect within 5 collision checks"), std::string::npos) << r.output;
+  // By default the world's controller.planning_checks.
+  r = runPanelsim(args);
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("at most 500000 collision checks"), std::string::npos) << r.output;
+  for (const char* bad : {"0", "-1", "1.5", ""}) {
+    r = runPanelsim(args + " --checks '" + bad + "'");
+    EXPECT_EQ(r.status, 2) << bad << ": " << r.output;
+    EXPECT_NE(r.output.find("--checks"), std::string::npos) << bad << ": " << r.output;
+  }
+}
+
 TEST(Plan, AnUnreachableWaypointFailsTheTask) {
   const auto file = writeFile(scratchDir("plan_far") / "far.yaml", "panel:\n  pose: {xyz: [2.5, 0.05, -0.9]}\n");
   const RunResult r = runPanelsim("plan " + file.string() + " --task valve --waypoint pre_manipulation");
