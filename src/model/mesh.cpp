@@ -10,6 +10,9 @@
 #include <fstream>
 #include <functional>
 #include <initializer_list>
+#include <sstream>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "core/error.hpp"
@@ -49,14 +52,21 @@ namespace {
 // fuzz_mesh crash first put down to it was the one withoutMaterialLibraries avoids. OBJ and STL
 // files are ASCII or binary, so the marks are refused: the UTF-8 one, UTF-16's either way (which
 // UTF-32's begin with too) and UTF-32 big-endian's.
-void refuseByteOrderMark(const std::filesystem::path& file) {
-  unsigned char head[4] = {1, 1, 1, 1};
-  std::ifstream(file, std::ios::binary).read(reinterpret_cast<char*>(head), sizeof head);
-  const auto starts = [&](std::initializer_list<unsigned char> mark) { return std::equal(mark.begin(), mark.end(), head); };
+void refuseByteOrderMark(std::string_view start, const std::string& name) {
+  const auto starts = [&](std::initializer_list<unsigned char> mark) {
+    return start.size() >= mark.size() &&
+           std::equal(mark.begin(), mark.end(), start.begin(), [](unsigned char m, char c) { return m == static_cast<unsigned char>(c); });
+  };
   if (starts({0xEF, 0xBB, 0xBF}) || starts({0xFF, 0xFE}) || starts({0xFE, 0xFF}) || starts({0x00, 0x00, 0xFE, 0xFF})) {
-    throw core::InputError({file.string(), 0}, "",
-                           "starts with a Unicode byte-order mark, which assimp 5.2 mishandles (save it as plain ASCII or binary)");
+    throw core::InputError({name, 0}, "", "starts with a Unicode byte-order mark, which assimp 5.2 mishandles (save it as plain ASCII or binary)");
   }
+}
+
+void refuseByteOrderMark(const std::filesystem::path& file) {
+  char head[4] = {};
+  std::ifstream in(file, std::ios::binary);
+  in.read(head, sizeof head);
+  refuseByteOrderMark(std::string_view(head, static_cast<std::size_t>(in.gcount())), file.string());
 }
 
 // Every file assimp opens for a mesh (an STL; an OBJ it reads from memory, withoutMaterialLibraries)
@@ -94,9 +104,8 @@ std::string tooManyTriangles(std::size_t n, const char* what) {
 // k - 1 segments, a point list k points), and refused past the limits. A line ending in a
 // backslash goes on on the next one, as for assimp. Every word after the keyword counts (a
 // comment after a face too): the count may only exceed what assimp builds.
-void checkObjPrimitives(const std::filesystem::path& file) {
-  const std::string name = file.string();
-  std::ifstream in(file, std::ios::binary);
+void checkObjPrimitives(const std::string& text, const std::string& name) {
+  std::istringstream in(text);
   std::size_t triangles = 0, others = 0;
   int lineNumber = 0;
   std::string line, more;
@@ -180,10 +189,12 @@ TriangleMesh loadMesh(const MeshRef& ref) {
   const unsigned steps = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType | aiProcess_ValidateDataStructure;
   const aiScene* scene = nullptr;
   if (extension == ".obj") {
-    checkObjPrimitives(ref.file);
-    refuseByteOrderMark(ref.file);
-    const std::string text = withoutMaterialLibraries(core::readInputFile(ref.file, core::kMaxMeshBytes, "a mesh file"));
-    scene = importer.ReadFileFromMemory(text.data(), text.size(), steps, "obj");
+    // Read once; counted, checked and cleaned in memory.
+    std::string text = core::readInputFile(ref.file, core::kMaxMeshBytes, "a mesh file");
+    checkObjPrimitives(text, name);
+    refuseByteOrderMark(text, name);
+    const std::string obj = withoutMaterialLibraries(std::move(text));
+    scene = importer.ReadFileFromMemory(obj.data(), obj.size(), steps, "obj");
   } else {
     scene = importer.ReadFile(name, steps);
   }
