@@ -29,7 +29,7 @@ const char* kGridMethod =
     "at the fitted curve, with the same fit and its uncalibrated profile interval (the chi-square cutoff 3.84 at both bounds: calibrating every simulated run would cost a bootstrap each), and their median 95% interval widths compared; 'same width' is the fewest grid "
     "trials (a multiple of the levels) whose median width is at most this design's median with the trials this run used";
 
-// "cutoffs 5.1 and 6.3 (chi-square: 3.84)"
+// "deviance cutoffs 5.1 below and 6.3 above, against 3.84 uncalibrated"
 std::string cutoffs(const Crossing& c) {
   const auto one = [](double v, bool open) {
     char b[32];
