@@ -33,6 +33,16 @@ planning::PlanResult planWith(const planning::PlanningProblem& p, const std::str
   return planning::plan(p, planning::plannerOfType(type), o);
 }
 
+// The valve's approach from its initial posture, on the world's own object pose.
+planning::ApproachRequest valveRequest(const planning::CollisionModel& model) {
+  const auto& w = model.robot();
+  planning::ApproachRequest request;
+  request.task = model::Task::Valve;
+  request.start = w.initialArmPosture(model::Task::Valve);
+  request.bMo = w.bMo(model::Task::Valve);
+  return request;
+}
+
 bool samePath(const planning::PlanResult& a, const planning::PlanResult& b) {
   if (a.path.size() != b.path.size()) return false;
   for (std::size_t i = 0; i < a.path.size(); ++i)
@@ -121,10 +131,7 @@ TEST(Planner, ConcurrentPlanningDoesNotLeakSeeds) {
 
 TEST(Planner, ApproachesPlanOnTheBelievedObjectPose) {
   const auto& w = test::tankModel()->robot();
-  planning::ApproachRequest request;
-  request.task = model::Task::Valve;
-  request.start = w.initialArmPosture(model::Task::Valve);
-  request.bMo = w.bMo(model::Task::Valve);
+  planning::ApproachRequest request = valveRequest(*test::tankModel());
   request.bMo.translation() += core::Vec3(0.0, 0.02, -0.01);  // the estimate is 2.2 cm off the truth
   const auto r = planning::planApproach(test::tankModel(), request);
   ASSERT_TRUE(r.solved()) << r.message;
@@ -148,11 +155,7 @@ TEST(Planner, AnApproachEndsAtItsCheckBudgetSoEveryMachinePlansTheSamePath) {
   // A trial's approach is ended by a number of collision checks, not by the wall clock: an anytime
   // planner (which would refine its path for as long as it is let) plans the same path twice
   // whatever the machine's load, having used its whole budget. The guard is generous (120 s).
-  const auto& w = test::tankModel()->robot();
-  planning::ApproachRequest request;
-  request.task = model::Task::Valve;
-  request.start = w.initialArmPosture(model::Task::Valve);
-  request.bMo = w.bMo(model::Task::Valve);
+  planning::ApproachRequest request = valveRequest(*test::tankModel());
   request.planner = "RRTstar";
   request.checkBudget = 20000;
   request.timeLimit = 120.0;
@@ -164,11 +167,7 @@ TEST(Planner, AnApproachEndsAtItsCheckBudgetSoEveryMachinePlansTheSamePath) {
   EXPECT_EQ(a.stateChecks, b.stateChecks);
 
   // Around the bar, a budget too small to find the detour says what ended the search.
-  const auto& o = obstacleModel()->robot();
-  planning::ApproachRequest blocked;
-  blocked.task = model::Task::Valve;
-  blocked.start = o.initialArmPosture(model::Task::Valve);
-  blocked.bMo = o.bMo(model::Task::Valve);
+  planning::ApproachRequest blocked = valveRequest(*obstacleModel());
   blocked.checkBudget = 5;
   blocked.timeLimit = 120.0;
   const auto none = planning::planApproach(obstacleModel(), blocked);
