@@ -431,7 +431,9 @@ enum class SocketModel { Contact, Capture };
 // Parameters of the physics engine and of the physical models that the sections above do not
 // name (src/physics uses them; worlds/README.md documents them).
 struct PhysicsSpec {
-  int solverIterations = 10;      // of Bullet's multibody constraint solver
+  // Of Bullet's multibody constraint solver: 20, since with 10 the hot-stab's contacts are not
+  // converged (results/solver_iterations; 40 gives what 20 does).
+  int solverIterations = 20;
   double collisionMargin = 0.001; // m; Bullet's default 4 cm would swallow a 14 mm handle
   double contactFriction = 0.6;   // Coulomb coefficient of every contact (metal on metal, wet)
   double gravity = 9.81;          // m/s²
