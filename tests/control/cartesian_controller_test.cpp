@@ -1,5 +1,7 @@
 #include "control/cartesian_controller.hpp"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "core/random.hpp"
@@ -101,4 +103,30 @@ TEST(CartesianController, AnUnreachableTargetIsNeverReached) {
   const ServoRun r = servo(c, joints(0, 1.0, 1.4, 0), core::Vec3(-1.5, 0, 0.5), 0.0, 0.02, 20.0);
   EXPECT_FALSE(r.reached);
   EXPECT_TRUE(arm().withinLimits(r.q, 0.05));
+}
+
+TEST(CartesianController, OnARedundantArmThePosturePullDoesNotMoveTheTool) {
+  // A 6-joint arm under the 4-D task (tool position, last joint's roll) has a 2-D null space. At
+  // the target, away from the preferred posture, the pull moves the joints and not the tool: a
+  // pull through the damped inverse instead leaks d²(AᵀA + d²I)⁻¹·pull into the task, of the
+  // order of 0.1 mm/s of the tool here, and held the arm short of its waypoint in whole trials.
+  static const model::ArmModel arm6 =
+      model::loadArmModel(std::string(PANELSIM_SOURCE_DIR) + "/worlds/robots/arm6.urdf", "arm_base", "tool");
+  ASSERT_EQ(arm6.dof(), 6);
+  control::CartesianGains gains = control::CartesianGains::of({});
+  gains.maxJointVelocity = 10.0;  // no saturation in this check
+  model::JointVector preferred(6), q(6);
+  for (int k = 0; k < 6; ++k) {
+    const auto& j = arm6.armJoint(k);
+    preferred[k] = std::isfinite(j.lower) && std::isfinite(j.upper) ? 0.5 * (j.lower + j.upper) : 0.0;  // the roll is continuous
+    q[k] = preferred[k] + 0.2;
+  }
+  ASSERT_TRUE(arm6.withinLimits(q));
+  const control::CartesianController c(arm6, gains, preferred);
+  const core::Vec3 target = model::tipPose(arm6, q).translation();
+  const model::JointVector qdot = c.step(q, target, q[5]).qdot;
+  EXPECT_GT(qdot.norm(), 0.05) << "the pull moves the joints";
+  const core::Vec3 toolVelocity = model::tipJacobian(arm6, q).topRows<3>() * qdot;
+  EXPECT_LT(toolVelocity.norm(), 1e-9) << "and not the tool";
+  EXPECT_NEAR(qdot[5], 0.0, 1e-9) << "nor the wrist's roll";
 }
