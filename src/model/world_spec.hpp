@@ -432,7 +432,7 @@ enum class SocketModel { Contact, Capture };
 // name (src/physics uses them; worlds/README.md documents them).
 struct PhysicsSpec {
   // Of Bullet's multibody constraint solver: 20, since with 10 the hot-stab's contacts are not
-  // converged (results/solver_iterations; 40 gives what 20 does).
+  // converged (results/solver_iterations; 40 moves them a little further, at 1.3 times the cost).
   int solverIterations = 20;
   double collisionMargin = 0.001; // m; Bullet's default 4 cm would swallow a 14 mm handle
   double contactFriction = 0.6;   // Coulomb coefficient of every contact (metal on metal, wet)
