@@ -30,14 +30,14 @@ CartesianStep CartesianController::step(const model::JointVector& q, const core:
   const double d2 = gains_.damping * gains_.damping;
   const auto solver = (A * A.transpose() + d2 * Eigen::Matrix4d::Identity()).ldlt();
   model::JointVector qdot = A.transpose() * solver.solve(v);
-  // The pull toward the preferred posture goes through the exact null space of the task (I − A⁺A,
-  // A⁺ from the SVD): through the damped inverse it would leak d²(AAᵀ + d²I)⁻¹A·pull into the
-  // tool's motion and hold a redundant arm short of its waypoint. A 4-joint arm has no null space.
+  // The pull toward the preferred posture goes through the exact null space of the task (I − A⁺A =
+  // N·Nᵀ, N the right singular vectors past A's rank): through the damped inverse it would leak
+  // d²(AᵀA + d²I)⁻¹·pull into the tool's motion and hold a redundant arm short of its waypoint. A
+  // 4-joint arm has a null space only at a singularity.
   const Eigen::JacobiSVD<decltype(A)> svd(A, Eigen::ComputeFullV);
-  const int rank = static_cast<int>(svd.rank());
-  const auto V = svd.matrixV();
+  const auto N = svd.matrixV().rightCols(n - static_cast<int>(svd.rank()));
   const model::JointVector pull = gains_.nullSpaceGain * (preferred_ - q);
-  qdot += V.rightCols(n - rank) * (V.rightCols(n - rank).transpose() * pull);
+  qdot += N * (N.transpose() * pull);
 
   // Limits: no motion further into a joint limit once within the margin of it.
   for (int i = 0; i < n; ++i) {
