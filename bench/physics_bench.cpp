@@ -1,8 +1,10 @@
 // One physics step of the docked scene (../shared/FACTS.md measured ≈ 34 µs for a similar probe;
-// target ≤ 25 µs). Run: build/bench/physics_bench
+// issue 13's target ≤ 15 µs). Run: build/bench/physics_bench
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "model/ik.hpp"
 #include "model/world.hpp"
@@ -12,8 +14,8 @@ using namespace panelsim;
 
 namespace {
 
-std::shared_ptr<const model::World> world(const std::string& file) {
-  return model::loadWorld(std::filesystem::path(PANELSIM_SOURCE_DIR) / "worlds" / file, PANELSIM_SOURCE_DIR);
+std::shared_ptr<const model::World> world(const std::string& file, const std::vector<model::Override>& overrides = {}) {
+  return model::loadWorld(std::filesystem::path(PANELSIM_SOURCE_DIR) / "worlds" / file, PANELSIM_SOURCE_DIR, overrides);
 }
 
 model::Commands hold(const model::World& w, double gripper) {
@@ -35,8 +37,11 @@ model::JointVector atValve(const model::World& w) {
 }
 
 // The arm holding still at the valve's initial posture (no contacts): arm, dock, current.
-void BM_StepDockedArmFree(benchmark::State& state) {
-  const auto w = world("harbour.yaml");
+// Solved with the world's iterations, and with one: the step's cost without the solver's
+// iterations, below which no iteration count or early exit can take it (DEVELOPERS.md).
+void BM_StepDockedArmFree(benchmark::State& state, int solverIterations) {
+  const auto w = solverIterations > 0 ? world("harbour.yaml", {{"physics.solver_iterations", std::to_string(solverIterations)}})
+                                      : world("harbour.yaml");
   physics::PhysicsWorld physics(w, 1);
   physics.placeArm(w->initialArmPosture(model::Task::Valve), 0.0);
   physics.setCommands(hold(*w, 0.5));
@@ -44,7 +49,8 @@ void BM_StepDockedArmFree(benchmark::State& state) {
   for (auto _ : state) physics.step();
   state.counters["sim_s_per_s"] = benchmark::Counter(physics.timeStep() * state.iterations(), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_StepDockedArmFree)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_StepDockedArmFree, world_iterations, 0)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_StepDockedArmFree, one_iteration, 1)->Unit(benchmark::kMicrosecond);
 
 // The jaws turning the valve in the docked harbour: the contact-heavy case.
 void BM_StepDockedTurningValve(benchmark::State& state) {
@@ -68,16 +74,17 @@ void BM_StepDockedTurningValve(benchmark::State& state) {
 }
 BENCHMARK(BM_StepDockedTurningValve)->Unit(benchmark::kMicrosecond);
 
-// The fixed tank, arm still: the floor of the cost.
-void BM_StepFixedArmFree(benchmark::State& state) {
-  const auto w = world("tank.yaml");
+// The fixed tank, arm still: the cheapest scene, with the world's iterations and with one.
+void BM_StepFixedArmFree(benchmark::State& state, int solverIterations) {
+  const auto w = solverIterations > 0 ? world("tank.yaml", {{"physics.solver_iterations", std::to_string(solverIterations)}}) : world("tank.yaml");
   physics::PhysicsWorld physics(w, 1);
   physics.placeArm(w->initialArmPosture(model::Task::Valve), 0.0);
   physics.setCommands(hold(*w, 0.5));
   physics.step(200);
   for (auto _ : state) physics.step();
 }
-BENCHMARK(BM_StepFixedArmFree)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_StepFixedArmFree, world_iterations, 0)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_StepFixedArmFree, one_iteration, 1)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
