@@ -83,7 +83,14 @@ void VisualKinematicController::update(const model::Measurements& m) {
     return;
   }
   const auto* analytic = robot_->analyticIk ? &*robot_->analyticIk : nullptr;
-  const model::IkResult ik = model::solvePoseIk(robot_->arm, bMeSeen, q_, analytic);
+  // The marker fixes the tool's position and roll. On an arm with more joints than that, the
+  // numeric solver's pull toward a preferred posture would move the joints the marker says
+  // nothing about away from the arm's own (by up to 1 rad on worlds/arm6_tasks.yaml, folding the
+  // true arm onto itself while the believed one moved freely): without it, the solver starts from
+  // the dead-reckoned joints and changes them only as the sighting requires.
+  model::IkOptions fromSighting;
+  fromSighting.nullSpaceGain = 0.0;
+  const model::IkResult ik = model::solvePoseIk(robot_->arm, bMeSeen, q_, analytic, fromSighting);
   if (!ik.solved()) {
     lastStatus_ = CorrectionStatus::Unreachable;
     return;

@@ -1,5 +1,7 @@
 #include "control/visual_kinematic_controller.hpp"
 
+#include <filesystem>
+
 #include <gtest/gtest.h>
 
 #include "control/test_support.hpp"
@@ -131,4 +133,32 @@ TEST(VisualKinematicController, OptionsBeyondThePaper) {
 
 TEST(VisualKinematicController, NeedsAMarkerOnTheArm) {
   EXPECT_THROW(control::VisualKinematicController(test::defaultWorld()->robot, "valve_marker"), core::InputError);
+}
+
+TEST(VisualKinematicController, OnARedundantArmASightingMovesTheJointsNoFurtherThanItMust) {
+  // worlds/arm6_tasks.yaml's 6-joint arm: the marker fixes the tool's position and roll, not the
+  // posture of the joints beside them. Correcting a 3° shoulder offset must bring the believed
+  // joints near the true ones, not pull the redundant ones toward a preferred posture: that had
+  // put the believed slew 1 rad off the true one in a trial, and the true arm folded onto itself.
+  const auto world = model::loadWorld(std::filesystem::path(PANELSIM_SOURCE_DIR) / "worlds" / "arm6_tasks.yaml", PANELSIM_SOURCE_DIR);
+  ASSERT_EQ(world->arm.dof(), 6);
+  ASSERT_FALSE(world->robot->analyticIk.has_value());
+  core::RandomStream rng(7, "arm6 postures");
+  model::JointVector offset = model::JointVector::Zero(6);
+  offset[1] = 3.0 * M_PI / 180;
+  for (int trial = 0; trial < 20; ++trial) {
+    control::VisualKinematicController vkc(world->robot);
+    const model::JointVector q0 = world->initialArmPosture(model::Task::Valve);
+    ASSERT_TRUE(vkc.initialise(test::measure(*world, 0.0, q0, 0.0, model::JointVector::Zero(6), true)));
+    // A posture near the initial one (the random postures of the 4-joint tests seldom show a
+    // 6-joint arm's marker to the camera).
+    model::JointVector q = q0;
+    do {
+      for (int i = 0; i < 6; ++i) q[i] = q0[i] + rng.uniform(-0.3, 0.3);
+    } while (!test::markerInView(*world, q, 0.0));
+    vkc.update(test::measure(*world, 1.0, q, 0.0, offset, true));
+    ASSERT_EQ(vkc.lastStatus(), control::CorrectionStatus::Applied);
+    EXPECT_LT(test::tipError(*world, vkc.joints(), q), 1e-3);
+    EXPECT_LT((vkc.joints() - q).cwiseAbs().maxCoeff(), 2.0 * offset[1]) << "trial " << trial;
+  }
 }
