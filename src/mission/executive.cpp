@@ -115,6 +115,7 @@ void Executive::tick(const model::JointVector& qdot) {
   if (model_.controller.trackObject && robot_.objects().running() && lastEstimate_ >= 0.0 && e && e->time > lastEstimate_) {
     bMo_ = e->bMo;
     lastEstimate_ = e->time;
+    lastLocated_ = Located{task_, bMo_};
     beliefs_.push_back({taskName(), port_.time(), bMo_});
   }
 }
@@ -170,6 +171,7 @@ bool Executive::locateObject(const std::string& phase) {
   bMo_ = core::poseFromRt(Eigen::Quaterniond(quaternions.normalized()).toRotationMatrix(), sum / n);
   located_ = true;
   lastEstimate_ = last;
+  lastLocated_ = Located{task_, bMo_};
   beliefs_.push_back({taskName(), port_.time(), bMo_});
   return end(true);
 }

@@ -57,6 +57,13 @@ class Executive {
   void abort(const std::string& reason);
 
   const core::Pose& believedObject() const { return bMo_; }
+  // The last object located, in this task or an earlier one, with its task: what places the scene
+  // the robot believes in between tasks. Empty before the first.
+  struct Located {
+    model::Task task;
+    core::Pose bMo;
+  };
+  const std::optional<Located>& lastLocated() const { return lastLocated_; }
   // Every belief of an object's pose the robot acted on, in order.
   const std::vector<ObjectBelief>& objectBeliefs() const { return beliefs_; }
   std::string taskName() const { return model::taskName(task_); }
@@ -82,6 +89,7 @@ class Executive {
   double wristHold_ = 0.0; // the wrist angle the Cartesian servo holds
   core::Pose bMo_ = core::Pose::Identity();
   bool located_ = false;                 // bMo_ holds this task's located object
+  std::optional<Located> lastLocated_;
   std::optional<core::Vec3> target_;     // the waypoint being servoed to
   double lastEstimate_ = -1.0;  // s: time of the estimate bMo_ comes from (-1: not tracking one)
   std::vector<ObjectBelief> beliefs_;

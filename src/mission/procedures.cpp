@@ -1,29 +1,61 @@
 #include "mission/procedures.hpp"
 
+#include "planning/motion.hpp"
 #include "planning/planner.hpp"
 
 namespace panelsim::mission {
 namespace {
+
+planning::MissionPlanner missionPlanner(const ProcedureContext& c) {
+  const model::ControllerSpec& spec = c.model.controller;
+  planning::MissionPlanner how;
+  how.seed = c.seed;
+  how.planner = spec.planner;
+  how.checkBudget = static_cast<std::uint64_t>(spec.planningChecks);
+  how.timeLimit = spec.planningTime;
+  return how;
+}
+
+std::string planFailure(const planning::PlanResult& plan) {
+  return plan.solved() ? "" : planning::planStatusName(plan.status) + std::string(": ") + plan.message;
+}
+
+// The joint move to a later task's initial posture. With planned approaches the robot first checks
+// the straight move in the scene it believes in (placed from the last object it located, or as its
+// model states it before any), and plans round what that move would touch; a free straight move
+// is made as it is, as the paper's flow chart makes it.
+bool moveToInitialPosture(model::Task task, ProcedureContext& c) {
+  Executive& x = c.executive;
+  const model::JointVector goal = c.model.initialArmPosture(task);
+  if (c.model.controller.approach == model::ApproachMode::Planned) {
+    const auto& located = x.lastLocated();
+    const planning::ScenePose pose = located ? planning::ScenePose::fromObjectEstimate(c.model, located->task, located->bMo)
+                                             : planning::ScenePose::fromWorld(c.model);
+    auto scene = std::make_shared<const planning::Scene>(c.collisions, pose);
+    const double jaw = c.robot.jaw();
+    if (planning::firstContactContinuous(*scene, {c.robot.joints(), jaw}, {goal, jaw})) {
+      const planning::PlanResult plan =
+          planning::planPosture(scene, x.taskName() + ": → initial posture", c.robot.joints(), goal, jaw, missionPlanner(c));
+      if (!x.recordInstant("plan_initial_posture", plan.solved(), planFailure(plan))) return false;
+      return x.followPath("move_to_initial_posture", plan.path);
+    }
+  }
+  return x.moveToPosture("move_to_initial_posture", goal);
+}
 
 bool approach(model::Task task, ProcedureContext& c) {
   Executive& x = c.executive;
   const model::ControllerSpec& spec = c.model.controller;
   const double tolerance = spec.waypointTolerance;
   if (spec.approach == model::ApproachMode::Planned) {
-    planning::ApproachRequest request;
+    planning::ApproachRequest request{missionPlanner(c)};
     request.task = task;
     request.waypoint = "pre_manipulation";
     request.start = c.robot.joints();
     request.jaw = c.robot.jaw();
     request.bMo = x.believedObject();
-    request.seed = c.seed;
-    request.planner = spec.planner;
-    request.checkBudget = static_cast<std::uint64_t>(spec.planningChecks);
-    request.timeLimit = spec.planningTime;
     const planning::PlanResult plan = planning::planApproach(c.collisions, request);
-    if (!x.recordInstant("plan_approach", plan.solved(), plan.solved() ? "" : planning::planStatusName(plan.status) + std::string(": ") + plan.message)) {
-      return false;
-    }
+    if (!x.recordInstant("plan_approach", plan.solved(), planFailure(plan))) return false;
     if (!x.followPath("approach_path", plan.path)) return false;
   }
   return x.reachWaypoint("reach_pre_manipulation", "pre_manipulation", tolerance);
@@ -72,7 +104,7 @@ bool runProcedure(model::Task task, bool firstTask, ProcedureContext& c) {
   x.beginTask(task);
   if (firstTask) {
     if (!x.initialiseVisualController()) return false;
-  } else if (!x.moveToPosture("move_to_initial_posture", c.model.initialArmPosture(task))) {
+  } else if (!moveToInitialPosture(task, c)) {
     return false;
   }
   if (!x.locateObject("locate_object")) return false;

@@ -2,7 +2,8 @@
 // The paper's flow chart (../shared/FACTS.md), one procedure per task:
 //
 //   both:    [initialise the visual kinematic controller, first task only]
-//            [move to the task's initial posture, later tasks]
+//            [(plan_initial_posture →) move_to_initial_posture, later tasks: planned when the
+//             approach is and the straight joint move would touch the scene the robot believes in]
 //            locate_object → (plan_approach → approach_path →) reach_pre_manipulation →
 //            open_gripper → stop_object_service → reach_manipulation → ...
 //   valve:   ... turn_right → turn_left → back_to_pre_manipulation

@@ -52,6 +52,14 @@ void measure(const PlanningProblem& problem, PlanResult& r) {
   }
 }
 
+PlanOptions missionOptions(const MissionPlanner& how) {
+  PlanOptions options;
+  options.timeLimit = how.timeLimit;
+  options.checkBudget = how.checkBudget;
+  options.seed = how.seed;
+  return options;
+}
+
 }  // namespace
 
 const char* planStatusName(PlanStatus status) {
@@ -158,11 +166,26 @@ PlanResult planApproach(const std::shared_ptr<const CollisionModel>& model, cons
     r.jaw = request.jaw;
     return r;
   }
-  PlanOptions options;
-  options.timeLimit = request.timeLimit;
-  options.checkBudget = request.checkBudget;
-  options.seed = request.seed;
-  return plan(*approach.problem, plannerOfType(request.planner), options);
+  return plan(*approach.problem, plannerOfType(request.planner), missionOptions(request));
+}
+
+PlanResult planPosture(const std::shared_ptr<const Scene>& scene, const std::string& name, const model::JointVector& start,
+                       const model::JointVector& goal, double jaw, const MissionPlanner& how) {
+  if (!scene->isFree(goal, jaw)) {
+    PlanResult r;
+    r.status = PlanStatus::NoGoal;
+    const auto contact = scene->deepestContact(goal, jaw);
+    r.message = "the posture collides" + (contact ? " (" + contact->pairName + ")" : std::string());
+    r.jaw = jaw;
+    return r;
+  }
+  PlanningProblem problem;
+  problem.name = name;
+  problem.scene = scene;
+  problem.start = start;
+  problem.jaw = jaw;
+  problem.goals = {goal};
+  return plan(problem, plannerOfType(how.planner), missionOptions(how));
 }
 
 }  // namespace panelsim::planning

@@ -4,6 +4,7 @@
 //   plan(problem, planner, options)   any PlanningProblem with any planner of a planner set
 //   planApproach(model, request)      the mission's call: from the joints the robot believes it
 //                                     has to a task waypoint, in the scene as it believes it is
+//   planPosture(scene, ...)           the mission's move between tasks: to a joint posture
 //
 // A call is a function of its inputs and seed: it runs inside an OmplSession (ompl_session.hpp),
 // which seeds OMPL and keeps other threads' planning out until the path is simplified. With a
@@ -64,21 +65,31 @@ struct PlanResult {
 
 PlanResult plan(const PlanningProblem& problem, const PlannerSpec& planner, const PlanOptions& options = {});
 
-// What the mission asks for an approach (its `--approach planned`).
-struct ApproachRequest {
-  model::Task task = model::Task::Valve;
-  std::string waypoint = "pre_manipulation";
-  model::JointVector start;  // the arm's joints, as the robot believes them
-  double jaw = 0.0;          // the jaw opening to hold (rad)
-  core::Pose bMo = core::Pose::Identity();  // the task object, as the robot estimates it (bMc · cMo)
+// How the mission plans (its `--approach planned`): with which planner, until what, from which seed.
+struct MissionPlanner {
   std::uint64_t seed = 1;    // the trial's seed
   std::string planner = "RRTConnect";
   std::uint64_t checkBudget = 500000;  // collision checks: what ends the planning (PlanOptions)
   double timeLimit = 60.0;   // s, wall clock: a guard only (a plan it ends is not reproducible)
 };
 
+// What the mission asks for an approach.
+struct ApproachRequest : MissionPlanner {
+  model::Task task = model::Task::Valve;
+  std::string waypoint = "pre_manipulation";
+  model::JointVector start;  // the arm's joints, as the robot believes them
+  double jaw = 0.0;          // the jaw opening to hold (rad)
+  core::Pose bMo = core::Pose::Identity();  // the task object, as the robot estimates it (bMc · cMo)
+};
+
 // Places the environment from bMo (ScenePose::fromObjectEstimate), makes the approach problem and
 // plans it. `model` is built once per world and shared (CollisionModel is immutable).
 PlanResult planApproach(const std::shared_ptr<const CollisionModel>& model, const ApproachRequest& request);
+
+// A joint-space move from `start` to the posture `goal` with the jaw held, in `scene` (the mission's
+// move to the next task's initial posture, round what the straight move would touch). NoGoal when
+// the posture itself collides, with the pair.
+PlanResult planPosture(const std::shared_ptr<const Scene>& scene, const std::string& name, const model::JointVector& start,
+                       const model::JointVector& goal, double jaw, const MissionPlanner& how);
 
 }  // namespace panelsim::planning

@@ -186,3 +186,38 @@ TEST(Planner, LaterWaypointsStartWhereThePreviousLegEnded) {
   const core::Vec3 pre = w.waypointInBase(model::Task::HotStab, -0.07);
   EXPECT_LT((model::tipPose(w.arm, *second).translation() - pre).norm(), 1e-9);
 }
+
+TEST(Planner, TheMoveBetweenTasksGoesRoundTheBarTheStraightMoveMeets) {
+  // The mission's move from the valve's pre-manipulation waypoint to the hot-stab's initial
+  // posture on worlds/tank_obstacle.yaml: the straight joint move sweeps the arm through the
+  // protective bar (as results/approach/obstacle's unplanned moves did); planPosture's path does
+  // not touch it, checked continuously segment by segment.
+  const auto& w = obstacleModel()->robot();
+  const auto scene = std::make_shared<const planning::Scene>(obstacleModel(), planning::ScenePose::fromWorld(w));
+  const auto pre = planning::legStart(*scene, model::Task::Valve, "manipulation", w.bMo(model::Task::Valve));
+  ASSERT_TRUE(pre.has_value());
+  const model::JointVector goal = w.initialArmPosture(model::Task::HotStab);
+  const double jaw = w.initialJaw(model::Task::Valve);
+  const auto straight = planning::firstContactContinuous(*scene, {*pre, jaw}, {goal, jaw});
+  ASSERT_TRUE(straight.has_value());
+  EXPECT_NE(straight->contact.pairName.find("protective_bar"), std::string::npos) << straight->contact.pairName;
+
+  planning::MissionPlanner how;
+  how.timeLimit = 120.0;  // a guard: the check budget ends the search
+  const auto plan = planning::planPosture(scene, "hotstab: → initial posture", *pre, goal, jaw, how);
+  ASSERT_TRUE(plan.solved()) << plan.message;
+  EXPECT_EQ((plan.path.front() - *pre).norm(), 0.0);
+  EXPECT_EQ((plan.path.back() - goal).norm(), 0.0);
+  std::vector<planning::ArmState> states;
+  for (const auto& q : plan.path) states.push_back({q, jaw});
+  EXPECT_FALSE(planning::verifyPath(*scene, states).has_value());
+  // The same seed, the same path.
+  EXPECT_TRUE(samePath(plan, planning::planPosture(scene, "again", *pre, goal, jaw, how)));
+
+  // A posture inside the bar is no goal, and says which pair.
+  model::JointVector folded = goal;
+  folded[2] = 3.0;
+  const auto none = planning::planPosture(scene, "folded", *pre, folded, jaw, how);
+  EXPECT_EQ(none.status, planning::PlanStatus::NoGoal);
+  EXPECT_NE(none.message.find("the posture collides ("), std::string::npos) << none.message;
+}

@@ -101,9 +101,9 @@ std::string worldSeedName(const ::testing::TestParamInfo<WorldSeed>& info) {
 
 // ---------------------------------------------------------------------------------------------
 // Both tasks, a few seeds: the tank, the panel misaligned, the docked base rocked by a wrench and
-// pushed by a harbour current. (Not tank_obstacle: its bar is a body of the physics, and the
-// unplanned joint move from the valve to the hot-stab's initial posture runs through it; see
-// ADirectApproachRunsIntoTheBar... and results/approach.) (On the docked base a seed can fail: harbour seed 2
+// pushed by a harbour current. On each the straight joint move to the hot-stab's initial posture
+// is free, so it is made unplanned (tank_obstacle's is not: TheMoveBetweenTasksIsPlannedRoundTheBar).
+// (On the docked base a seed can fail: harbour seed 2
 // does, the connector arriving outside the socket's funnel as the base sways. The currents study
 // measures how often.)
 
@@ -261,6 +261,22 @@ TEST(Intervention, ADirectApproachRunsIntoTheBarAndIsFailedWithTheLinkAndTheBar)
   const trial::TrialResult planned = run(loadWorld("tank_obstacle"), kValve, 1).result;
   EXPECT_TRUE(planned.success()) << describe(planned);
   for (const auto& c : planned.contacts) EXPECT_EQ(c.pair.find("protective_bar"), std::string::npos) << c.pair << " at " << c.time;
+}
+
+// The straight joint move from the valve's end to the hot-stab's initial posture meets the bar of
+// tank_obstacle in the scene the robot believes in, so the robot plans it (plan_initial_posture)
+// and follows the path: nothing touches the bar, and the whole intervention succeeds (seed 1; in
+// results/approach/obstacle that move, unplanned, swept a jaw through the bar in most trials).
+TEST(Intervention, TheMoveBetweenTasksIsPlannedRoundTheBar) {
+  const trial::TrialResult r = run(loadWorld("tank_obstacle"), kBoth, 1).result;
+  EXPECT_TRUE(r.success()) << describe(r);
+  std::vector<std::string> hotstab = kHotstabPhasesAfterValve;
+  hotstab.insert(hotstab.begin(), "plan_initial_posture");
+  EXPECT_EQ(phaseNames(r, "hotstab"), hotstab);
+  for (const auto& c : r.contacts) EXPECT_EQ(c.pair.find("protective_bar"), std::string::npos) << c.pair << " at " << c.time;
+  const mission::PhaseRecord* move = findPhase(r, "hotstab", "move_to_initial_posture");
+  ASSERT_NE(move, nullptr);
+  EXPECT_TRUE(move->ok) << move->reason;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -465,4 +481,14 @@ TEST(Intervention, ASixJointArmOpensAndClosesTheValve) {
   const trial::Intervention r = run(world, kValve, 1);
   EXPECT_TRUE(r.result.success()) << describe(r.result);
   EXPECT_EQ(phaseNames(r.result, "valve"), kValvePhases);
+}
+
+// And both tasks: the visual controller's correction keeps the joints the marker does not fix
+// where the arm has them (VisualKinematicController.OnARedundantArm...), so the believed move
+// between the tasks is the true one and the palm stays off link4.
+TEST(Intervention, ASixJointArmDoesBothTasks) {
+  const trial::TrialResult r = run(loadWorld("arm6_tasks"), kBoth, 1).result;
+  EXPECT_TRUE(r.success()) << describe(r);
+  EXPECT_EQ(phaseNames(r, "hotstab"), kHotstabPhasesAfterValve);
+  for (const auto& c : r.contacts) ADD_FAILURE() << c.pair << " at " << c.time;
 }
