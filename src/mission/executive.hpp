@@ -66,6 +66,7 @@ class Executive {
   const std::optional<Located>& lastLocated() const { return lastLocated_; }
   // Every belief of an object's pose the robot acted on, in order.
   const std::vector<ObjectBelief>& objectBeliefs() const { return beliefs_; }
+  model::Task task() const { return task_; }
   std::string taskName() const { return model::taskName(task_); }
 
  private:

@@ -20,18 +20,22 @@ std::string planFailure(const planning::PlanResult& plan) {
   return plan.solved() ? "" : planning::planStatusName(plan.status) + std::string(": ") + plan.message;
 }
 
-// The joint move to a later task's initial posture. With planned approaches the robot first checks
-// the straight move in the scene it believes in (placed from the last object it located, or as its
-// model states it before any), and plans round what that move would touch; a free straight move
-// is made as it is, as the paper's flow chart makes it.
-bool moveToInitialPosture(model::Task task, ProcedureContext& c) {
+// The joint move to a later task's initial posture, from where the task before it (`previous`)
+// left the arm. With planned approaches the robot first checks the straight move in the scene it
+// believes in (placed from the last object it located, or as its model states it before any), and
+// plans round what that move would touch; a free straight move is made as it is, as the paper's
+// flow chart makes it. The gripper may touch the previous task's object: a task that failed with
+// the jaws on its handle starts the move there.
+bool moveToInitialPosture(model::Task task, model::Task previous, ProcedureContext& c) {
   Executive& x = c.executive;
   const model::JointVector goal = c.model.initialArmPosture(task);
   if (c.model.controller.approach == model::ApproachMode::Planned) {
     const auto& located = x.lastLocated();
     const planning::ScenePose pose = located ? planning::ScenePose::fromObjectEstimate(c.model, located->task, located->bMo)
                                              : planning::ScenePose::fromWorld(c.model);
-    auto scene = std::make_shared<const planning::Scene>(c.collisions, pose);
+    auto placed = std::make_shared<planning::Scene>(c.collisions, pose);
+    placed->allowGripperContact(planning::taskObjectBody(previous));
+    const std::shared_ptr<const planning::Scene> scene = std::move(placed);
     const double jaw = c.robot.jaw();
     if (planning::firstContactContinuous(*scene, {c.robot.joints(), jaw}, {goal, jaw})) {
       const planning::PlanResult plan =
@@ -101,10 +105,11 @@ bool hotstab(ProcedureContext& c) {
 
 bool runProcedure(model::Task task, bool firstTask, ProcedureContext& c) {
   Executive& x = c.executive;
+  const model::Task previous = x.task();
   x.beginTask(task);
   if (firstTask) {
     if (!x.initialiseVisualController()) return false;
-  } else if (!moveToInitialPosture(task, c)) {
+  } else if (!moveToInitialPosture(task, previous, c)) {
     return false;
   }
   if (!x.locateObject("locate_object")) return false;

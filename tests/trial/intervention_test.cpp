@@ -279,6 +279,24 @@ TEST(Intervention, TheMoveBetweenTasksIsPlannedRoundTheBar) {
   EXPECT_TRUE(move->ok) << move->reason;
 }
 
+// A valve task that fails with the jaws on the handle leaves the arm touching the valve in the
+// scene the robot believes in: the move to the hot-stab is still made, straight, since the gripper
+// may leave the object it handled. (results/currents' trial 14: the wrist reaches its left limit
+// before the current threshold in a 0.4 m/s harbour current; on the first version of the check,
+// which let the gripper touch nothing, its hot-stab and nine others failed at
+// plan_initial_posture: "invalid start: the start is in contact: part4_jaw2–valve".)
+TEST(Intervention, AfterAValveThatFailedOnItsHandleTheArmStillMovesToTheHotStab) {
+  const auto world = loadWorld("harbour", {{"current.gauss_markov.speed.max", "1.5"},
+                                           {"current.gauss_markov.speed.mean", "0.4"},
+                                           {"current.gauss_markov.speed.sigma", "0.25"}});
+  const trial::TrialResult r = run(world, kBoth, 18157333669010708798ull).result;
+  ASSERT_EQ(r.tasks.size(), 2u);
+  EXPECT_FALSE(r.tasks[0].success);
+  EXPECT_EQ(r.tasks[0].failedPhase, "turn_left");
+  EXPECT_TRUE(r.tasks[1].success) << describe(r);
+  EXPECT_EQ(phaseNames(r, "hotstab"), kHotstabPhasesAfterValve);
+}
+
 // ---------------------------------------------------------------------------------------------
 // The panel 12 cm farther from the vehicle: its markers still in view and pre-manipulation within
 // reach, the manipulation waypoint not.
