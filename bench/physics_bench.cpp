@@ -14,7 +14,10 @@ using namespace panelsim;
 
 namespace {
 
-std::shared_ptr<const model::World> world(const std::string& file, const std::vector<model::Override>& overrides = {}) {
+// `solverIterations` > 0 replaces the world's physics.solver_iterations.
+std::shared_ptr<const model::World> world(const std::string& file, int solverIterations = 0) {
+  std::vector<model::Override> overrides;
+  if (solverIterations > 0) overrides.emplace_back("physics.solver_iterations", std::to_string(solverIterations));
   return model::loadWorld(std::filesystem::path(PANELSIM_SOURCE_DIR) / "worlds" / file, PANELSIM_SOURCE_DIR, overrides);
 }
 
@@ -40,8 +43,7 @@ model::JointVector atValve(const model::World& w) {
 // Solved with the world's iterations, and with one: the step's cost without the solver's
 // iterations, below which no iteration count or early exit can take it (DEVELOPERS.md).
 void BM_StepDockedArmFree(benchmark::State& state, int solverIterations) {
-  const auto w = solverIterations > 0 ? world("harbour.yaml", {{"physics.solver_iterations", std::to_string(solverIterations)}})
-                                      : world("harbour.yaml");
+  const auto w = world("harbour.yaml", solverIterations);
   physics::PhysicsWorld physics(w, 1);
   physics.placeArm(w->initialArmPosture(model::Task::Valve), 0.0);
   physics.setCommands(hold(*w, 0.5));
@@ -76,7 +78,7 @@ BENCHMARK(BM_StepDockedTurningValve)->Unit(benchmark::kMicrosecond);
 
 // The fixed tank, arm still: the cheapest scene, with the world's iterations and with one.
 void BM_StepFixedArmFree(benchmark::State& state, int solverIterations) {
-  const auto w = solverIterations > 0 ? world("tank.yaml", {{"physics.solver_iterations", std::to_string(solverIterations)}}) : world("tank.yaml");
+  const auto w = world("tank.yaml", solverIterations);
   physics::PhysicsWorld physics(w, 1);
   physics.placeArm(w->initialArmPosture(model::Task::Valve), 0.0);
   physics.setCommands(hold(*w, 0.5));
